@@ -1,0 +1,58 @@
+"""The planes a program asked for, and nothing else.
+
+Rows are stored in the façade's own window order: core never flips. GL stores row 0 at
+the bottom (so its window coordinates index storage directly); D3D stores row 0 at the
+top. With that choice both APIs' tie rules become the same rule in storage coordinates
+(low-x and low-row edges inclusive), and only the pixel-centre offset differs.
+"""
+import numpy as np
+
+from . import formats as _formats
+
+
+class Framebuffer:
+    """Colour buffers (RGBA8 each), one packed depth/stencil plane, an optional accumulation plane.
+
+    alpha_bits == 0 means no destination alpha: the alpha channel reads as fully opaque
+    and writes to it are dropped (the kernels get a colour mask without alpha).
+    """
+
+    def __init__(self, width, height, *, color_buffers=1, alpha_bits=8,
+                 ds_format=_formats.D24S8, accum_bits=0):
+        if width <= 0 or height <= 0:
+            raise ValueError("framebuffer size must be positive")
+        self.width = int(width)
+        self.height = int(height)
+        self.alpha_bits = int(alpha_bits)
+        self.ds_format = ds_format
+        self.colors = [np.zeros((self.height, self.width, 4), np.uint8) for _ in range(color_buffers)]
+        if self.alpha_bits == 0:
+            for c in self.colors:
+                c[..., 3] = 255
+        if ds_format.depth_bits or ds_format.stencil_bits:
+            self.depth_stencil = np.zeros((self.height, self.width), ds_format.dtype)
+        else:
+            # A 1x1 dummy keeps kernel signatures uniform; zero bits means it is never touched.
+            self.depth_stencil = np.zeros((1, 1), np.uint8)
+        self.accum_bits = int(accum_bits)
+        self.accum = np.zeros((self.height, self.width, 4), np.float32) if accum_bits else None
+
+    @property
+    def depth_bits(self):
+        return self.ds_format.depth_bits
+
+    @property
+    def stencil_bits(self):
+        return self.ds_format.stencil_bits
+
+    def depth_values(self):
+        """Depth as integers of depth_bits (a copy), shape (height, width)."""
+        f = self.ds_format
+        return (self.depth_stencil.astype(np.uint64) >> f.depth_shift) & f.depth_max
+
+    def stencil_values(self):
+        """Stencil as integers of stencil_bits (a copy), shape (height, width)."""
+        f = self.ds_format
+        if not f.stencil_bits:
+            return np.zeros((self.height, self.width), np.uint32)
+        return ((self.depth_stencil >> f.stencil_shift) & f.stencil_max).astype(np.uint32)

@@ -1,0 +1,43 @@
+"""GL errors: recorded as the spec says, raised by default as PyOpenGL does.
+
+`glemu.set_raise_errors(False)` (or GLEMU_RAISE_ERRORS=0 in the environment) gives plain
+C semantics: the offending call has no effect and the error waits for glGetError.
+"""
+import os
+
+GL_NO_ERROR = 0
+GL_INVALID_ENUM = 0x0500
+GL_INVALID_VALUE = 0x0501
+GL_INVALID_OPERATION = 0x0502
+GL_STACK_OVERFLOW = 0x0503
+GL_STACK_UNDERFLOW = 0x0504
+GL_OUT_OF_MEMORY = 0x0505
+
+ERROR_NAMES = {
+    GL_INVALID_ENUM: "GL_INVALID_ENUM", GL_INVALID_VALUE: "GL_INVALID_VALUE",
+    GL_INVALID_OPERATION: "GL_INVALID_OPERATION", GL_STACK_OVERFLOW: "GL_STACK_OVERFLOW",
+    GL_STACK_UNDERFLOW: "GL_STACK_UNDERFLOW", GL_OUT_OF_MEMORY: "GL_OUT_OF_MEMORY",
+}
+
+_raise_errors = os.environ.get("GLEMU_RAISE_ERRORS", "1") not in ("0", "false", "no")
+
+
+def set_raise_errors(flag):
+    """True (default): a GL error raises GLError. False: errors only accumulate for glGetError."""
+    global _raise_errors
+    _raise_errors = bool(flag)
+
+
+def raise_errors():
+    return _raise_errors
+
+
+class GLError(Exception):
+    """A GL error raised by the call that caused it; `err` is the GL error code."""
+
+    def __init__(self, err, call, args=()):
+        self.err = err
+        self.baseOperation = call
+        self.cArguments = tuple(args)
+        name = ERROR_NAMES.get(err, hex(err))
+        super().__init__(f"{call}{self.cArguments!r}: {name} (0x{err:04X})")

@@ -1,0 +1,27 @@
+import os
+
+# PyOpenGL binds its platform library once per process, at first import.
+os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")
+
+import pytest
+
+import glemu
+from glemu import context as _context
+
+
+@pytest.fixture
+def ctx():
+    """A current 64x48 glemu context with RGBA8, 24-bit depth and 8-bit stencil (D24S8)."""
+    c = _context.create_context(64, 48, alpha_bits=8, depth_bits=24, stencil_bits=8)
+    _context.make_current(c)
+    glemu.set_raise_errors(True)
+    yield c
+    _context.make_current(None)
+    glemu.set_raise_errors(True)
+
+
+def make_ctx(width=64, height=48, **kwargs):
+    """A current glemu context with the given planes (keyword arguments of create_context)."""
+    c = _context.create_context(width, height, **kwargs)
+    _context.make_current(c)
+    return c
