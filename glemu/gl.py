@@ -1,0 +1,219 @@
+"""OpenGL 1.x entry points with PyOpenGL's calling conventions.
+
+Each function validates, then stores state or hands a batch to core; the state record and
+its translation to core live in state.py, geometry in immediate.py and matrices.py,
+queries in queries.py.
+"""
+from core import pipeline
+
+from . import enums as E
+from ._call import Fail, check_enum, gl_call
+from .enums import *  # noqa: F401,F403
+from .immediate import *  # noqa: F401,F403
+from .immediate import __all__ as _immediate_all
+from .matrices import *  # noqa: F401,F403
+from .matrices import __all__ as _matrices_all
+from .queries import *  # noqa: F401,F403
+from .queries import __all__ as _queries_all
+from .state import BLEND_FACTORS, CAPABILITIES, COMPARE, MAX_VIEWPORT_DIM, STENCIL_OPS
+
+
+def _clamp01(v):
+    return min(max(float(v), 0.0), 1.0)
+
+
+# --- enables -----------------------------------------------------------------------------
+@gl_call()
+def glEnable(st, cap):
+    st.enabled[check_enum(cap, st.enabled)] = True
+
+
+@gl_call()
+def glDisable(st, cap):
+    st.enabled[check_enum(cap, st.enabled)] = False
+
+
+# --- stencil -----------------------------------------------------------------------------
+@gl_call()
+def glStencilFunc(st, func, ref, mask):
+    check_enum(func, COMPARE)
+    st.stencil_func = func
+    st.stencil_ref = int(ref)
+    st.stencil_value_mask = int(mask) & 0xFFFFFFFF
+
+
+@gl_call()
+def glStencilOp(st, sfail, zfail, zpass):
+    for op in (sfail, zfail, zpass):
+        check_enum(op, STENCIL_OPS)
+    st.stencil_fail, st.stencil_zfail, st.stencil_zpass = sfail, zfail, zpass
+
+
+@gl_call()
+def glStencilMask(st, mask):
+    st.stencil_write_mask = int(mask) & 0xFFFFFFFF
+
+
+@gl_call()
+def glClearStencil(st, s):
+    st.clear_stencil = int(s)
+
+
+# --- depth -------------------------------------------------------------------------------
+@gl_call()
+def glDepthFunc(st, func):
+    st.depth_func = check_enum(func, COMPARE)
+
+
+@gl_call()
+def glDepthMask(st, flag):
+    st.depth_write = bool(flag)
+
+
+@gl_call()
+def glDepthRange(st, near, far):
+    st.depth_range = (_clamp01(near), _clamp01(far))
+
+
+@gl_call()
+def glClearDepth(st, depth):
+    st.clear_depth = _clamp01(depth)
+
+
+glClearDepthf = glClearDepth
+glDepthRangef = glDepthRange
+
+
+# --- colour ------------------------------------------------------------------------------
+@gl_call()
+def glClearColor(st, r, g, b, a):
+    st.clear_color = tuple(_clamp01(c) for c in (r, g, b, a))
+
+
+@gl_call()
+def glColorMask(st, r, g, b, a):
+    st.color_mask = (bool(r), bool(g), bool(b), bool(a))
+
+
+@gl_call()
+def glAlphaFunc(st, func, ref):
+    st.alpha_func = check_enum(func, COMPARE)
+    st.alpha_ref = _clamp01(ref)
+
+
+@gl_call()
+def glBlendFunc(st, sfactor, dfactor):
+    check_enum(sfactor, BLEND_FACTORS)
+    check_enum(dfactor, BLEND_FACTORS)
+    st.blend_src, st.blend_dst = sfactor, dfactor
+
+
+@gl_call()
+def glBlendColor(st, r, g, b, a):
+    st.blend_color = tuple(_clamp01(c) for c in (r, g, b, a))
+
+
+glBlendColorEXT = glBlendColor
+
+
+# --- rasterization -----------------------------------------------------------------------
+@gl_call()
+def glViewport(st, x, y, width, height):
+    if width < 0 or height < 0:
+        raise Fail(E.GL_INVALID_VALUE)
+    st.viewport = (int(x), int(y), min(int(width), MAX_VIEWPORT_DIM), min(int(height), MAX_VIEWPORT_DIM))
+
+
+@gl_call()
+def glScissor(st, x, y, width, height):
+    if width < 0 or height < 0:
+        raise Fail(E.GL_INVALID_VALUE)
+    st.scissor = (int(x), int(y), int(width), int(height))
+
+
+@gl_call()
+def glCullFace(st, mode):
+    st.cull_face = check_enum(mode, (E.GL_FRONT, E.GL_BACK, E.GL_FRONT_AND_BACK))
+
+
+@gl_call()
+def glFrontFace(st, mode):
+    st.front_face = check_enum(mode, (E.GL_CW, E.GL_CCW))
+
+
+@gl_call()
+def glShadeModel(st, mode):
+    st.shade_model = check_enum(mode, (E.GL_FLAT, E.GL_SMOOTH))
+
+
+@gl_call()
+def glPointSize(st, size):
+    if not size > 0:
+        raise Fail(E.GL_INVALID_VALUE)
+    st.point_size = float(size)
+
+
+@gl_call()
+def glLineWidth(st, width):
+    if not width > 0:
+        raise Fail(E.GL_INVALID_VALUE)
+    st.line_width = float(width)
+
+
+@gl_call()
+def glPolygonOffset(st, factor, units):
+    st.polygon_offset = (float(factor), float(units))
+
+
+_HINT_TARGETS = (E.GL_PERSPECTIVE_CORRECTION_HINT, E.GL_POINT_SMOOTH_HINT, E.GL_LINE_SMOOTH_HINT,
+                 E.GL_POLYGON_SMOOTH_HINT, E.GL_FOG_HINT)
+
+
+@gl_call(kind="transform")
+def glHint(st, target, mode):
+    check_enum(target, _HINT_TARGETS)
+    st.hints[target] = check_enum(mode, (E.GL_DONT_CARE, E.GL_FASTEST, E.GL_NICEST))
+
+
+# --- clears and synchronisation ------------------------------------------------------------
+_CLEAR_BITS = E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT | E.GL_STENCIL_BUFFER_BIT | E.GL_ACCUM_BUFFER_BIT
+
+
+@gl_call(kind="read")
+def glClear(st, mask):
+    if mask & ~_CLEAR_BITS:
+        raise Fail(E.GL_INVALID_VALUE)
+    fb = st.ctx.fb
+    # glClear honours the scissor box (not the viewport) and every write mask.
+    rect = (0, 0, fb.width, fb.height)
+    if st.enabled[E.GL_SCISSOR_TEST]:
+        sx, sy, sw, sh = st.scissor
+        rect = (sx, sy, sx + sw, sy + sh)
+    ps = st.pipeline_state()
+    from core import state as S
+    color_write = int(ps.i[S.I_COLOR_WRITE])
+    pipeline.clear(
+        fb, st.draw_color_buffer(), rect,
+        rgba=st.clear_color if mask & E.GL_COLOR_BUFFER_BIT else None, color_write=color_write,
+        depth=st.clear_depth if mask & E.GL_DEPTH_BUFFER_BIT and st.depth_write else None,
+        stencil=st.clear_stencil if mask & E.GL_STENCIL_BUFFER_BIT else None,
+        stencil_write_mask=st.stencil_write_mask)
+    if mask & E.GL_ACCUM_BUFFER_BIT and fb.accum is not None:
+        x0, y0, x1, y1 = rect
+        fb.accum[max(y0, 0):max(y1, 0), max(x0, 0):max(x1, 0)] = getattr(st, "clear_accum", (0.0,) * 4)
+
+
+@gl_call(kind="read")
+def glFinish(st):
+    pass
+
+
+@gl_call(kind="read")
+def glFlush(st):
+    pass
+
+
+__all__ = sorted(
+    [n for n in dir(E) if n.startswith("GL_")]
+    + [n for n, v in dict(globals()).items() if n.startswith("gl") and callable(v)]
+    + list(_immediate_all) + list(_matrices_all) + list(_queries_all))

@@ -1,0 +1,61 @@
+"""The GLU pieces the classic samples use, computed as Mesa's libGLU computes them."""
+import math
+
+import numpy as np
+
+from . import enums as E
+from .errors import ERROR_NAMES
+from .matrices import glMultMatrixd, glOrtho, glTranslated
+
+GLU_FALSE = 0
+GLU_TRUE = 1
+
+
+def gluPerspective(fovy, aspect, zNear, zFar):
+    radians = math.radians(fovy / 2.0)
+    delta_z = zFar - zNear
+    sine = math.sin(radians)
+    if delta_z == 0 or sine == 0 or aspect == 0:
+        return  # libGLU silently does nothing
+    cotangent = math.cos(radians) / sine
+    m = np.eye(4)
+    m[0, 0] = cotangent / aspect
+    m[1, 1] = cotangent
+    m[2, 2] = -(zFar + zNear) / delta_z
+    m[3, 2] = -1.0
+    m[2, 3] = -2.0 * zNear * zFar / delta_z
+    m[3, 3] = 0.0
+    glMultMatrixd(m.T)
+
+
+def _normalize(v):
+    n = math.sqrt(float(v @ v))
+    return v / n if n != 0.0 else v
+
+
+def gluLookAt(eyex, eyey, eyez, centerx, centery, centerz, upx, upy, upz):
+    forward = _normalize(np.array([centerx - eyex, centery - eyey, centerz - eyez], np.float64))
+    up = np.array([upx, upy, upz], np.float64)
+    side = _normalize(np.cross(forward, up))
+    up = np.cross(side, forward)
+    m = np.eye(4)
+    m[0, :3] = side
+    m[1, :3] = up
+    m[2, :3] = -forward
+    glMultMatrixd(m.T)
+    glTranslated(-eyex, -eyey, -eyez)
+
+
+def gluOrtho2D(left, right, bottom, top):
+    glOrtho(left, right, bottom, top, -1.0, 1.0)
+
+
+_GLU_ERRORS = {0: b"no error", **{k: v.lower().replace("gl_", "").replace("_", " ").encode()
+                                  for k, v in ERROR_NAMES.items()}}
+
+
+def gluErrorString(code):
+    return _GLU_ERRORS.get(code)
+
+
+__all__ = [n for n in dir() if n.startswith(("glu", "GLU_"))]

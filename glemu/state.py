@@ -1,9 +1,228 @@
-"""GL state of one context (being written)."""
+"""GL state of one context, with the spec's initial values, and its translation to core.
+
+The GL-named state lives here; `pipeline_state()` derives core's state vectors from it
+(recomputed only after a change) with validated tables from GL enums to core codes.
+Immediate-mode primitives drawn under unchanged state are merged into one pending batch,
+flushed when state changes or a result is read.
+"""
+import numpy as np
+
+from core import codes as C
+from core import pipeline
+from core import state as S
+
+from . import enums as E
+
+COMPARE = {E.GL_NEVER: C.NEVER, E.GL_LESS: C.LESS, E.GL_EQUAL: C.EQUAL, E.GL_LEQUAL: C.LEQUAL,
+           E.GL_GREATER: C.GREATER, E.GL_NOTEQUAL: C.NOTEQUAL, E.GL_GEQUAL: C.GEQUAL,
+           E.GL_ALWAYS: C.ALWAYS}
+STENCIL_OPS = {E.GL_KEEP: C.KEEP, E.GL_ZERO: C.ZERO, E.GL_REPLACE: C.REPLACE, E.GL_INCR: C.INCR_SAT,
+               E.GL_DECR: C.DECR_SAT, E.GL_INVERT: C.INVERT, E.GL_INCR_WRAP: C.INCR_WRAP,
+               E.GL_DECR_WRAP: C.DECR_WRAP}
+# Blend factors. GL 1.1 allowed SRC_COLOR-type factors only as dfactor and DST_COLOR-type
+# only as sfactor; GL 1.4 (and Mesa) accept every factor on both sides, as we do.
+BLEND_FACTORS = {E.GL_ZERO: C.BF_ZERO, E.GL_ONE: C.BF_ONE, E.GL_SRC_COLOR: C.BF_SRC_COLOR,
+                 E.GL_ONE_MINUS_SRC_COLOR: C.BF_ONE_MINUS_SRC_COLOR, E.GL_DST_COLOR: C.BF_DST_COLOR,
+                 E.GL_ONE_MINUS_DST_COLOR: C.BF_ONE_MINUS_DST_COLOR, E.GL_SRC_ALPHA: C.BF_SRC_ALPHA,
+                 E.GL_ONE_MINUS_SRC_ALPHA: C.BF_ONE_MINUS_SRC_ALPHA, E.GL_DST_ALPHA: C.BF_DST_ALPHA,
+                 E.GL_ONE_MINUS_DST_ALPHA: C.BF_ONE_MINUS_DST_ALPHA,
+                 E.GL_SRC_ALPHA_SATURATE: C.BF_SRC_ALPHA_SATURATE,
+                 E.GL_CONSTANT_COLOR: C.BF_CONSTANT_COLOR,
+                 E.GL_ONE_MINUS_CONSTANT_COLOR: C.BF_ONE_MINUS_CONSTANT_COLOR,
+                 E.GL_CONSTANT_ALPHA: C.BF_CONSTANT_ALPHA,
+                 E.GL_ONE_MINUS_CONSTANT_ALPHA: C.BF_ONE_MINUS_CONSTANT_ALPHA}
+
+# Capabilities glEnable accepts; those the pipeline does not use yet are recorded only.
+CAPABILITIES = (
+    E.GL_ALPHA_TEST, E.GL_AUTO_NORMAL, E.GL_BLEND, E.GL_COLOR_LOGIC_OP, E.GL_COLOR_MATERIAL,
+    E.GL_CULL_FACE, E.GL_DEPTH_TEST, E.GL_DITHER, E.GL_FOG, E.GL_INDEX_LOGIC_OP, E.GL_LIGHTING,
+    E.GL_LINE_SMOOTH, E.GL_LINE_STIPPLE, E.GL_NORMALIZE, E.GL_POINT_SMOOTH, E.GL_POLYGON_OFFSET_FILL,
+    E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT, E.GL_POLYGON_SMOOTH, E.GL_POLYGON_STIPPLE,
+    E.GL_RESCALE_NORMAL, E.GL_SCISSOR_TEST, E.GL_STENCIL_TEST, E.GL_TEXTURE_1D, E.GL_TEXTURE_2D,
+    E.GL_MULTISAMPLE,
+    *range(E.GL_LIGHT0, E.GL_LIGHT0 + 8), *range(E.GL_CLIP_PLANE0, E.GL_CLIP_PLANE0 + 6),
+)
+
+MAX_VIEWPORT_DIM = 16384
+MAX_STACK = {E.GL_MODELVIEW: 32, E.GL_PROJECTION: 32, E.GL_TEXTURE: 10}
 
 
 class GLState:
     def __init__(self, ctx):
         self.ctx = ctx
+        fb = ctx.fb
+        self.error = E.GL_NO_ERROR
+        self.enabled = {cap: False for cap in CAPABILITIES}
+        self.enabled[E.GL_DITHER] = True
+        self.enabled[E.GL_MULTISAMPLE] = True
+        # Stencil (front state serves both faces in GL 1.x).
+        self.stencil_func = E.GL_ALWAYS
+        self.stencil_ref = 0
+        self.stencil_value_mask = 0xFFFFFFFF
+        self.stencil_fail = self.stencil_zfail = self.stencil_zpass = E.GL_KEEP
+        self.stencil_write_mask = 0xFFFFFFFF
+        self.clear_stencil = 0
+        # Depth.
+        self.depth_func = E.GL_LESS
+        self.depth_write = True
+        self.depth_range = (0.0, 1.0)
+        self.clear_depth = 1.0
+        # Colour.
+        self.clear_color = (0.0, 0.0, 0.0, 0.0)
+        self.color_mask = (True, True, True, True)
+        self.alpha_func = E.GL_ALWAYS
+        self.alpha_ref = 0.0
+        self.blend_src = E.GL_ONE
+        self.blend_dst = E.GL_ZERO
+        self.blend_color = (0.0, 0.0, 0.0, 0.0)
+        # Rasterization.
+        self.viewport = (0, 0, fb.width, fb.height)
+        self.scissor = (0, 0, fb.width, fb.height)
+        self.cull_face = E.GL_BACK
+        self.front_face = E.GL_CCW
+        self.shade_model = E.GL_SMOOTH
+        self.point_size = 1.0
+        self.line_width = 1.0
+        self.polygon_offset = (0.0, 0.0)
+        self.hints = {}
+        self.pixel_store = {}
+        self.draw_buffer = E.GL_BACK if ctx.double else E.GL_FRONT
+        self.read_buffer = self.draw_buffer
+        # Transform.
+        self.matrix_mode = E.GL_MODELVIEW
+        self.stacks = {m: [np.eye(4)] for m in MAX_STACK}
+        # Current vertex attributes.
+        self.color = (1.0, 1.0, 1.0, 1.0)
+        self.normal = (0.0, 0.0, 1.0)
+        self.texcoord = (0.0, 0.0, 0.0, 1.0)
+        # glBegin/glEnd.
+        self.begin_mode = None
+        self.verts = []
+        self.vcolors = []
+        # Pending batch: lists of (kind, clip, attrs, indices, provoking).
+        self._pending = []
+        self._pending_kind = None
+        self._pipeline = None
+
+    # --- derived core state -------------------------------------------------------------
+    def changed(self):
+        """Call before any change of rasterization or fragment state."""
+        self.flush()
+        self._pipeline = None
+
+    def pipeline_state(self):
+        if self._pipeline is None:
+            self._pipeline = self._build_pipeline_state()
+        return self._pipeline
+
+    def _build_pipeline_state(self):
+        fb = self.ctx.fb
+        ps = S.PipelineState()
+        i, f = ps.i, ps.f
+        en = self.enabled
+        vx, vy, vw, vh = self.viewport
+        x0, y0, x1, y1 = max(0, vx), max(0, vy), min(fb.width, vx + vw), min(fb.height, vy + vh)
+        if en[E.GL_SCISSOR_TEST]:
+            sx, sy, sw, sh = self.scissor
+            x0, y0, x1, y1 = max(x0, sx), max(y0, sy), min(x1, sx + sw), min(y1, sy + sh)
+        i[S.I_RECT_X0], i[S.I_RECT_Y0], i[S.I_RECT_X1], i[S.I_RECT_Y1] = x0, y0, x1, y1
+        f[S.F_VP_X], f[S.F_VP_Y], f[S.F_VP_W], f[S.F_VP_H] = vx, vy, vw, vh
+        f[S.F_DEPTH_NEAR], f[S.F_DEPTH_FAR] = self.depth_range
+        i[S.I_ALPHA_TEST] = en[E.GL_ALPHA_TEST]
+        i[S.I_ALPHA_FUNC] = COMPARE[self.alpha_func]
+        f[S.F_ALPHA_REF] = self.alpha_ref
+        i[S.I_STENCIL_TEST] = en[E.GL_STENCIL_TEST]
+        smax = (1 << fb.stencil_bits) - 1
+        for face in (0, S.STENCIL_BACK):
+            i[S.I_STENCIL_FUNC + face] = COMPARE[self.stencil_func]
+            # The reference is clamped to [0, 2^bits - 1] when used.
+            i[S.I_STENCIL_REF + face] = min(max(self.stencil_ref, 0), smax)
+            i[S.I_STENCIL_VALUE_MASK + face] = self.stencil_value_mask
+            i[S.I_STENCIL_SFAIL + face] = STENCIL_OPS[self.stencil_fail]
+            i[S.I_STENCIL_ZFAIL + face] = STENCIL_OPS[self.stencil_zfail]
+            i[S.I_STENCIL_ZPASS + face] = STENCIL_OPS[self.stencil_zpass]
+            i[S.I_STENCIL_WRITE_MASK + face] = self.stencil_write_mask
+        i[S.I_DEPTH_TEST] = en[E.GL_DEPTH_TEST]
+        i[S.I_DEPTH_FUNC] = COMPARE[self.depth_func]
+        i[S.I_DEPTH_WRITE] = self.depth_write
+        i[S.I_BLEND] = en[E.GL_BLEND]
+        i[S.I_BLEND_SRC_RGB] = i[S.I_BLEND_SRC_A] = BLEND_FACTORS[self.blend_src]
+        i[S.I_BLEND_DST_RGB] = i[S.I_BLEND_DST_A] = BLEND_FACTORS[self.blend_dst]
+        f[S.F_BLEND_COLOR:S.F_BLEND_COLOR + 4] = self.blend_color
+        cm = self.color_mask
+        i[S.I_COLOR_WRITE] = (cm[0] * C.WRITE_R | cm[1] * C.WRITE_G | cm[2] * C.WRITE_B
+                              | (cm[3] and fb.alpha_bits > 0) * C.WRITE_A)
+        if self.draw_buffer == E.GL_NONE:
+            i[S.I_COLOR_WRITE] = 0
+        if en[E.GL_CULL_FACE]:
+            i[S.I_CULL] = {E.GL_FRONT: C.CULL_FRONT, E.GL_BACK: C.CULL_BACK,
+                           E.GL_FRONT_AND_BACK: C.CULL_ALL}[self.cull_face]
+        # GL stores rows bottom-up, so counter-clockwise in the window is positive area.
+        i[S.I_FRONT_POSITIVE] = self.front_face == E.GL_CCW
+        i[S.I_FLAT] = self.shade_model == E.GL_FLAT
+        i[S.I_OFFSET_FILL] = en[E.GL_POLYGON_OFFSET_FILL]
+        i[S.I_OFFSET_LINE] = en[E.GL_POLYGON_OFFSET_LINE]
+        i[S.I_OFFSET_POINT] = en[E.GL_POLYGON_OFFSET_POINT]
+        f[S.F_OFFSET_FACTOR], f[S.F_OFFSET_UNITS] = self.polygon_offset
+        f[S.F_POINT_SIZE] = self.point_size
+        f[S.F_LINE_WIDTH] = self.line_width
+        # GL conventions: pixel centres at +0.5, y up, clip z in [-w, w].
+        f[S.F_PIXEL_CENTER] = 0.5
+        f[S.F_Y_SIGN] = 1.0
+        f[S.F_Z_SCALE] = 0.5
+        f[S.F_Z_BIAS] = 0.5
+        f[S.F_Z_CLIP_MIN] = -1.0
+        return ps
+
+    # --- buffers -------------------------------------------------------------------------
+    def draw_color_buffer(self):
+        fb = self.ctx.fb
+        if self.draw_buffer in (E.GL_BACK, E.GL_BACK_LEFT) and len(fb.colors) > 1:
+            return fb.colors[1]
+        return fb.colors[0]
+
+    def read_color_buffer(self):
+        fb = self.ctx.fb
+        if self.read_buffer in (E.GL_BACK, E.GL_BACK_LEFT) and len(fb.colors) > 1:
+            return fb.colors[1]
+        return fb.colors[0]
+
+    # --- matrices ------------------------------------------------------------------------
+    def matrix(self, mode=None):
+        return self.stacks[self.matrix_mode if mode is None else mode][-1]
+
+    def set_matrix(self, m):
+        self.stacks[self.matrix_mode][-1] = m
+
+    # --- batches -------------------------------------------------------------------------
+    def submit(self, kind, clip, attrs, indices, provoking):
+        """Queue a primitive batch; consecutive batches of one kind are drawn together."""
+        if self._pending_kind is not None and self._pending_kind != kind:
+            self.flush()
+        self._pending_kind = kind
+        self._pending.append((clip, attrs, indices, provoking))
 
     def flush(self):
-        pass
+        if not self._pending:
+            return
+        kind = self._pending_kind
+        batches = self._pending
+        self._pending = []
+        self._pending_kind = None
+        if len(batches) == 1:
+            clip, attrs, idx, prov = batches[0]
+        else:
+            offsets = np.cumsum([0] + [len(b[0]) for b in batches[:-1]])
+            clip = np.concatenate([b[0] for b in batches])
+            attrs = np.concatenate([b[1] for b in batches])
+            idx = np.concatenate([b[2] + o for b, o in zip(batches, offsets)])
+            prov = np.concatenate([b[3] + o for b, o in zip(batches, offsets)])
+        fb = self.ctx.fb
+        ps = self.pipeline_state()
+        color = self.draw_color_buffer()
+        if kind == "triangles":
+            pipeline.draw_triangles(fb, ps, color, clip, attrs, idx, prov)
+        elif kind == "lines":
+            pipeline.draw_lines_batch(fb, ps, color, clip, attrs, idx, prov)
+        else:
+            pipeline.draw_points_batch(fb, ps, color, clip, attrs, idx)

@@ -1,0 +1,102 @@
+"""Python-side entry points: a batch of primitives in, buffers written. No per-pixel Python.
+
+A batch is clip-space positions (n, 4) float64, per-vertex attributes (n, k) float64 whose
+first four columns are RGBA, and index arrays naming the primitives.
+"""
+import numba
+import numpy as np
+
+from . import state as S
+from .points_lines import draw_points, draw_lines
+from .triangles import raster_banded, raster_serial, setup_triangles
+
+# Below this many covered pixels (estimated from bounding boxes) threads cost more than they save.
+PARALLEL_MIN_PIXELS = 1 << 16
+
+
+def bind_framebuffer(state, fb):
+    """Copy the plane's format into the state vector (the kernels take bits and shifts as data)."""
+    f = fb.ds_format
+    i = state.i
+    i[S.I_DEPTH_BITS] = f.depth_bits
+    i[S.I_DEPTH_SHIFT] = f.depth_shift
+    i[S.I_STENCIL_BITS] = f.stencil_bits
+    i[S.I_STENCIL_SHIFT] = f.stencil_shift
+
+
+def _empty_rect(state):
+    i = state.i
+    return i[S.I_RECT_X0] >= i[S.I_RECT_X1] or i[S.I_RECT_Y0] >= i[S.I_RECT_Y1]
+
+
+def draw_triangles(fb, state, color, clip, attrs, tris, provoking):
+    if len(tris) == 0 or _empty_rect(state):
+        return
+    bind_framebuffer(state, fb)
+    tri_i, tri_f, count = setup_triangles(clip, attrs, tris, provoking, state.i, state.f)
+    if count == 0:
+        return
+    k = attrs.shape[1]
+    threads = numba.get_num_threads()
+    if threads > 1 and count > 0:
+        t = tri_i[:count]
+        w = np.ptp(t[:, 0:6:2], axis=1)
+        h = np.ptp(t[:, 1:6:2], axis=1)
+        one2 = float(1 << (2 * int(state.i[S.I_SUBPIXEL_BITS])))
+        pixels = float((w.astype(np.float64) * h).sum()) / one2 * 0.5
+        if pixels >= PARALLEL_MIN_PIXELS:
+            raster_banded(tri_i, tri_f, count, k, state.i, state.f, color, fb.depth_stencil, threads * 4)
+            return
+    raster_serial(tri_i, tri_f, count, k, state.i, state.f, color, fb.depth_stencil)
+
+
+def draw_lines_batch(fb, state, color, clip, attrs, segs, provoking):
+    if len(segs) == 0 or _empty_rect(state):
+        return
+    bind_framebuffer(state, fb)
+    draw_lines(clip, attrs, segs, provoking, state.i, state.f, color, fb.depth_stencil)
+
+
+def draw_points_batch(fb, state, color, clip, attrs, idx):
+    if len(idx) == 0 or _empty_rect(state):
+        return
+    bind_framebuffer(state, fb)
+    draw_points(clip, attrs, idx, state.i, state.f, color, fb.depth_stencil)
+
+
+def clear(fb, color, rect, *, rgba=None, color_write=15, depth=None, stencil=None, stencil_write_mask=-1):
+    """Clear the named planes inside rect = (x0, y0, x1, y1) (half-open, storage pixels).
+
+    rgba: four floats in [0, 1] or None. depth: float in [0, 1] or None. stencil: int or None.
+    Colour honours color_write (WRITE_* bits); stencil honours stencil_write_mask, as GL's
+    glClear does. A façade that clears every stencil bit passes -1.
+    """
+    x0, y0, x1, y1 = (int(v) for v in rect)
+    x0, y0 = max(x0, 0), max(y0, 0)
+    x1, y1 = min(x1, fb.width), min(y1, fb.height)
+    if x0 >= x1 or y0 >= y1:
+        return
+    if rgba is not None and color is not None:
+        for c in range(4):
+            if color_write & (1 << c) and not (c == 3 and fb.alpha_bits == 0):
+                v = min(max(float(rgba[c]), 0.0), 1.0)
+                color[y0:y1, x0:x1, c] = int(v * 255.0 + 0.5)
+    f = fb.ds_format
+    mask = 0
+    value = 0
+    if depth is not None and f.depth_bits:
+        d = min(max(float(depth), 0.0), 1.0)
+        mask |= f.depth_mask
+        value |= int(d * f.depth_max) << f.depth_shift  # truncation, as the kernels
+    if stencil is not None and f.stencil_bits:
+        smask = (int(stencil_write_mask) & f.stencil_max) << f.stencil_shift
+        mask |= smask
+        value |= ((int(stencil) & f.stencil_max) << f.stencil_shift) & smask
+    if mask:
+        plane = fb.depth_stencil[y0:y1, x0:x1]
+        dt = plane.dtype.type
+        if mask == f.depth_mask | f.stencil_mask:
+            plane[...] = dt(value)
+        else:
+            plane &= dt(~mask & ((1 << f.word_bits) - 1))
+            plane |= dt(value)

@@ -1,0 +1,163 @@
+"""Points and lines, rasterized as the GL 1.x specification describes non-antialiased ones.
+
+Coordinates here are in pixel-index space: u = x_win - pixel_centre, v = y_win - pixel_centre,
+so pixel (i, j) has its centre at u = i, v = j in either API's convention.
+
+Points (spec 3.3): a square of side `size` (rounded to an integer >= 1); for odd sizes it
+is centred on the pixel containing the point, for even sizes on the nearest pixel corner.
+A point whose position lies outside the view volume is discarded whole.
+
+Lines (spec 3.4): the major axis is the one with the larger extent; one fragment per
+major-axis pixel whose centre lies in the half-open range [start, end) of the segment, so
+consecutive segments of a strip share their joint exactly once; the fragment's minor
+coordinate is the pixel centre nearest the line, widened to `width` pixels along the
+minor axis for wide lines. Attributes are interpolated perspective-correctly along it.
+"""
+import math
+
+import numpy as np
+from numba import njit
+
+from . import state as S
+from .clip import guard_band, outcode, plane_distance, to_window
+from .fragment import quantise_depth, shade_fragment
+
+
+@njit(cache=True)
+def _quantise_depth(z, ist, fst):
+    dbits = ist[S.I_DEPTH_BITS]
+    if dbits <= 0:
+        return 0
+    zlo = max(min(fst[S.F_DEPTH_NEAR], fst[S.F_DEPTH_FAR]), 0.0)
+    zhi = min(max(fst[S.F_DEPTH_NEAR], fst[S.F_DEPTH_FAR]), 1.0)
+    z = min(max(z, zlo), zhi)
+    dmax = float((np.int64(1) << dbits) - 1)
+    return quantise_depth(z, dmax)
+
+
+@njit(cache=True)
+def draw_points(clip, attrs, idx, ist, fst, color, ds):
+    k = attrs.shape[1]
+    cen = fst[S.F_PIXEL_CENTER]
+    size = max(1, int(math.floor(fst[S.F_POINT_SIZE] + 0.5)))
+    zmin = fst[S.F_Z_CLIP_MIN]
+    rx0, ry0, rx1, ry1 = ist[S.I_RECT_X0], ist[S.I_RECT_Y0], ist[S.I_RECT_X1], ist[S.I_RECT_Y1]
+    units = fst[S.F_OFFSET_UNITS] if ist[S.I_OFFSET_POINT] else 0.0
+    dbits = ist[S.I_DEPTH_BITS]
+    r_unit = 1.0 / ((1 << dbits) - 1) if dbits > 0 else 0.0
+    col = np.zeros(max(k, 4))
+    for p in range(idx.shape[0]):
+        v = clip[idx[p]]
+        if outcode(v, 1.0, 1.0, zmin) != 0:
+            continue
+        xw, yw, zw, iw = to_window(v, fst)
+        u = xw - cen
+        w = yw - cen
+        if size % 2 == 1:
+            i0 = int(math.floor(u + 0.5)) - (size - 1) // 2
+            j0 = int(math.floor(w + 0.5)) - (size - 1) // 2
+        else:
+            i0 = int(math.floor(u)) + 1 - size // 2
+            j0 = int(math.floor(w)) + 1 - size // 2
+        zq = _quantise_depth(zw + units * r_unit, ist, fst)
+        for a in range(k):
+            col[a] = attrs[idx[p], a]
+        for j in range(max(j0, ry0), min(j0 + size, ry1)):
+            for i in range(max(i0, rx0), min(i0 + size, rx1)):
+                shade_fragment(i, j, zq, col[0], col[1], col[2], col[3], False, ist, fst, color, ds)
+
+
+@njit(cache=True)
+def _clip_segment(a, b, gx, gy, zmin):
+    """Parametric clip of segment a->b; returns (t0, t1) with t0 > t1 meaning rejected."""
+    t0 = 0.0
+    t1 = 1.0
+    for p in range(6):
+        da = plane_distance(a, p, gx, gy, zmin)
+        db = plane_distance(b, p, gx, gy, zmin)
+        if not (da == da and db == db):
+            return 1.0, 0.0
+        if da < 0.0 and db < 0.0:
+            return 1.0, 0.0
+        if da < 0.0:
+            t0 = max(t0, da / (da - db))
+        elif db < 0.0:
+            t1 = min(t1, da / (da - db))
+    return t0, t1
+
+
+@njit(cache=True)
+def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds):
+    k = attrs.shape[1]
+    ncomp = 4 + k
+    cen = fst[S.F_PIXEL_CENTER]
+    width = max(1, int(math.floor(fst[S.F_LINE_WIDTH] + 0.5)))
+    gx, gy = guard_band(fst)
+    zmin = fst[S.F_Z_CLIP_MIN]
+    flat = ist[S.I_FLAT] != 0
+    rx0, ry0, rx1, ry1 = ist[S.I_RECT_X0], ist[S.I_RECT_Y0], ist[S.I_RECT_X1], ist[S.I_RECT_Y1]
+    va = np.empty(ncomp)
+    vb = np.empty(ncomp)
+    pa = np.empty(ncomp)
+    pb = np.empty(ncomp)
+    col = np.zeros(max(k, 4))
+    for s in range(segs.shape[0]):
+        ia = segs[s, 0]
+        ib = segs[s, 1]
+        va[:4] = clip[ia]
+        va[4:] = attrs[ia]
+        vb[:4] = clip[ib]
+        vb[4:] = attrs[ib]
+        t0, t1 = 0.0, 1.0
+        if outcode(va, gx, gy, zmin) | outcode(vb, gx, gy, zmin):
+            t0, t1 = _clip_segment(va, vb, gx, gy, zmin)
+            if t0 > t1:
+                continue
+        for c in range(ncomp):
+            pa[c] = va[c] + t0 * (vb[c] - va[c])
+            pb[c] = va[c] + t1 * (vb[c] - va[c])
+        xa, ya, za, wa = to_window(pa, fst)
+        xb, yb, zb, wb = to_window(pb, fst)
+        if not (xa == xa and ya == ya and xb == xb and yb == yb and za == za and zb == zb):
+            continue
+        ua, va_, ub, vb_ = xa - cen, ya - cen, xb - cen, yb - cen
+        du = ub - ua
+        dv = vb_ - va_
+        x_major = abs(du) >= abs(dv)
+        if x_major:
+            start, end, d = ua, ub, du
+        else:
+            start, end, d = va_, vb_, dv
+        if d == 0.0:
+            continue
+        # Major-axis pixels with centre in [start, end) (or (end, start] going backwards).
+        if d > 0:
+            m0 = int(math.ceil(start))
+            m1 = int(math.ceil(end)) - 1
+        else:
+            m0 = int(math.floor(end)) + 1
+            m1 = int(math.floor(start))
+        if flat:
+            for a in range(k):
+                col[a] = attrs[prov[s], a]
+        for m in range(m0, m1 + 1):
+            t = (m - start) / d
+            if x_major:
+                minor = va_ + t * dv
+            else:
+                minor = ua + t * du
+            n0 = int(math.ceil(minor - width * 0.5))
+            z = za + t * (zb - za)
+            zq = _quantise_depth(z, ist, fst)
+            if not flat:
+                iw = wa + t * (wb - wa)
+                for a in range(k):
+                    col[a] = (pa[4 + a] * wa + t * (pb[4 + a] * wb - pa[4 + a] * wa)) / iw
+            for n in range(n0, n0 + width):
+                if x_major:
+                    i, j = m, n
+                else:
+                    i, j = n, m
+                if i < rx0 or i >= rx1 or j < ry0 or j >= ry1:
+                    continue
+                shade_fragment(i, j, zq, col[0], col[1], col[2], col[3], False, ist, fst, color, ds)

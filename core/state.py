@@ -1,0 +1,75 @@
+"""Pipeline state handed to the kernels as two plain arrays (an int64 and a float64 vector).
+
+Plain arrays keep Numba's cache effective and the kernel signatures stable; the slot
+names below are the only vocabulary shared by the façades and the kernels. Each façade
+fills a `PipelineState` from its own API state; the defaults here are neutral (every
+test off, writes on), not any API's defaults.
+"""
+import numpy as np
+
+from . import codes
+
+_i = iter(range(1000))
+# Raster rectangle: framebuffer & scissor & viewport, half-open [x0, x1) x [y0, y1) in storage pixels.
+I_RECT_X0, I_RECT_Y0, I_RECT_X1, I_RECT_Y1 = next(_i), next(_i), next(_i), next(_i)
+I_ALPHA_TEST, I_ALPHA_FUNC = next(_i), next(_i)
+I_STENCIL_TEST = next(_i)
+# Per-face stencil: slot + STENCIL_BACK for the back face.
+I_STENCIL_FUNC, I_STENCIL_REF, I_STENCIL_VALUE_MASK = next(_i), next(_i), next(_i)
+I_STENCIL_SFAIL, I_STENCIL_ZFAIL, I_STENCIL_ZPASS, I_STENCIL_WRITE_MASK = next(_i), next(_i), next(_i), next(_i)
+STENCIL_BACK = 7
+for _ in range(STENCIL_BACK):
+    next(_i)
+I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE = next(_i), next(_i), next(_i)
+I_BLEND, I_BLEND_SRC_RGB, I_BLEND_DST_RGB, I_BLEND_SRC_A, I_BLEND_DST_A = (next(_i) for _ in range(5))
+I_COLOR_WRITE = next(_i)            # WRITE_R | WRITE_G | WRITE_B | WRITE_A
+I_CULL = next(_i)                   # codes.CULL_*
+I_FRONT_POSITIVE = next(_i)         # 1: positive area in storage coordinates is the front face
+I_FLAT = next(_i)                   # 1: flat shading (attributes of the provoking vertex)
+I_SUBPIXEL_BITS = next(_i)
+I_OFFSET_FILL, I_OFFSET_LINE, I_OFFSET_POINT = next(_i), next(_i), next(_i)
+I_DEPTH_BITS, I_DEPTH_SHIFT, I_STENCIL_BITS, I_STENCIL_SHIFT = (next(_i) for _ in range(4))
+N_ISTATE = next(_i)
+
+_f = iter(range(1000))
+# Viewport: x_win = VP_X + VP_W * (1 + x_ndc) / 2; y_win = VP_Y + VP_H * (1 + Y_SIGN * y_ndc) / 2.
+F_VP_X, F_VP_Y, F_VP_W, F_VP_H, F_Y_SIGN = (next(_f) for _ in range(5))
+# Depth: z01 = z_ndc * Z_SCALE + Z_BIAS (GL 0.5/0.5, D3D 1/0); z_win = NEAR + (FAR - NEAR) * z01.
+F_Z_SCALE, F_Z_BIAS, F_DEPTH_NEAR, F_DEPTH_FAR = (next(_f) for _ in range(4))
+F_Z_CLIP_MIN = next(_f)             # near clip plane z >= Z_CLIP_MIN * w (GL -1, D3D 0)
+F_PIXEL_CENTER = next(_f)           # GL 0.5, D3D 0.0
+F_ALPHA_REF = next(_f)
+F_OFFSET_FACTOR, F_OFFSET_UNITS = next(_f), next(_f)
+F_POINT_SIZE, F_LINE_WIDTH = next(_f), next(_f)
+F_BLEND_COLOR = next(_f)            # four slots: r g b a
+next(_f), next(_f), next(_f)
+N_FSTATE = next(_f)
+
+
+class PipelineState:
+    """The two state vectors, with neutral defaults."""
+
+    def __init__(self):
+        self.i = np.zeros(N_ISTATE, np.int64)
+        self.f = np.zeros(N_FSTATE, np.float64)
+        i, f = self.i, self.f
+        i[I_ALPHA_FUNC] = codes.ALWAYS
+        for face in (0, STENCIL_BACK):
+            i[I_STENCIL_FUNC + face] = codes.ALWAYS
+            i[I_STENCIL_VALUE_MASK + face] = -1
+            i[I_STENCIL_WRITE_MASK + face] = -1
+        i[I_DEPTH_FUNC] = codes.LESS
+        i[I_DEPTH_WRITE] = 1
+        i[I_BLEND_SRC_RGB] = i[I_BLEND_SRC_A] = codes.BF_ONE
+        i[I_BLEND_DST_RGB] = i[I_BLEND_DST_A] = codes.BF_ZERO
+        i[I_COLOR_WRITE] = 15
+        i[I_FRONT_POSITIVE] = 1
+        i[I_SUBPIXEL_BITS] = 8
+        f[F_Y_SIGN] = 1.0
+        f[F_Z_SCALE] = 0.5
+        f[F_Z_BIAS] = 0.5
+        f[F_DEPTH_FAR] = 1.0
+        f[F_Z_CLIP_MIN] = -1.0
+        f[F_PIXEL_CENTER] = 0.5
+        f[F_POINT_SIZE] = 1.0
+        f[F_LINE_WIDTH] = 1.0

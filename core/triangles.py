@@ -1,0 +1,301 @@
+"""Triangle setup and rasterization: edge functions in 64-bit fixed point.
+
+Vertices are snapped to 1/2^SUBPIXEL_BITS pixel (8 bits, as llvmpipe). A pixel is covered
+when its centre lies inside; a centre exactly on an edge is covered only for edges whose
+interior lies towards +x ("left" edges) or, for edges parallel to x, towards +row
+("bottom" in GL's y-up storage, "top" in D3D's y-down storage). Both APIs' tie rules are
+this one rule in storage coordinates. Every edge is evaluated from exact integers, so a
+shared edge is hit exactly once: stencil parity (INVERT) and counting depend on it.
+
+Per row, the covered span is solved exactly from the three edge functions (integer
+floor/ceil division), so the inner loop over a span runs no coverage tests.
+
+Setup produces records (fixed-point vertices plus plane equations for depth, 1/w and
+attribute/w); the rasterizer walks them in order, either serially or in parallel over
+bands of rows (each band sees every triangle in submission order, so per-pixel order is
+kept).
+"""
+import numpy as np
+from numba import njit, prange
+
+from . import codes as C
+from . import state as S
+from .clip import MAX_CLIP_VERTS, clip_polygon, guard_band, outcode, to_window
+from .fragment import quantise_depth, shade_fragment
+
+# tri_i columns
+T_X0, T_Y0, T_X1, T_Y1, T_X2, T_Y2, T_BACK = range(7)
+N_TRI_I = 7
+
+
+@njit(cache=True)
+def snap(v, one):
+    return np.int64(np.rint(v * one))
+
+
+@njit(cache=True)
+def _plane(q, v0, v1, v2, x0, y0, x1, y1, x2, y2, inv_det, cen, out, base):
+    """Plane value(i, j) = p0 + pdx*i + pdy*j over pixel indices, from three vertex values."""
+    dx1 = x1 - x0
+    dy1 = y1 - y0
+    dx2 = x2 - x0
+    dy2 = y2 - y0
+    pdx = ((v1 - v0) * dy2 - (v2 - v0) * dy1) * inv_det
+    pdy = ((v2 - v0) * dx1 - (v1 - v0) * dx2) * inv_det
+    out[base + 3 * q] = v0 + pdx * (cen - x0) + pdy * (cen - y0)
+    out[base + 3 * q + 1] = pdx
+    out[base + 3 * q + 2] = pdy
+
+
+@njit(cache=True)
+def setup_triangles(clip, attrs, tris, prov, ist, fst):
+    """Clip, project, snap, cull and build plane equations. Returns (tri_i, tri_f, count)."""
+    k = attrs.shape[1]
+    nq = 2 + k
+    m = tris.shape[0]
+    cap = m + 8
+    tri_i = np.empty((cap, N_TRI_I), np.int64)
+    tri_f = np.empty((cap, 3 * nq), np.float64)
+    count = 0
+    sub = ist[S.I_SUBPIXEL_BITS]
+    one = float(1 << sub)
+    cen = fst[S.F_PIXEL_CENTER]
+    gx, gy = guard_band(fst)
+    zmin = fst[S.F_Z_CLIP_MIN]
+    flat = ist[S.I_FLAT] != 0
+    cull = ist[S.I_CULL]
+    front_pos = ist[S.I_FRONT_POSITIVE] != 0
+    offset_on = ist[S.I_OFFSET_FILL] != 0
+    dbits = ist[S.I_DEPTH_BITS]
+    r_unit = 1.0 / ((1 << dbits) - 1) if dbits > 0 else 0.0
+    rx0 = ist[S.I_RECT_X0]
+    ry0 = ist[S.I_RECT_Y0]
+    rx1 = ist[S.I_RECT_X1]
+    ry1 = ist[S.I_RECT_Y1]
+
+    ncomp = 4 + k
+    poly = np.empty((MAX_CLIP_VERTS, ncomp))
+    tmp = np.empty((MAX_CLIP_VERTS, ncomp))
+    win = np.empty((MAX_CLIP_VERTS, 4))     # x y z 1/w (window)
+    fx = np.empty(MAX_CLIP_VERTS, np.int64)
+    fy = np.empty(MAX_CLIP_VERTS, np.int64)
+    flat_attr = np.empty(k)
+
+    for t in range(m):
+        c_and = 63
+        c_or = 0
+        for v in range(3):
+            idx = tris[t, v]
+            poly[v, :4] = clip[idx]
+            poly[v, 4:] = attrs[idx]
+            oc = outcode(poly[v], gx, gy, zmin)
+            c_and &= oc
+            c_or |= oc
+        if c_and != 0:
+            continue
+        nv = 3
+        if c_or != 0:
+            nv = clip_polygon(poly, nv, tmp, gx, gy, zmin, c_or)
+            if nv < 3:
+                continue
+        ok = True
+        xmin = 1e300
+        xmax = -1e300
+        ymin = 1e300
+        ymax = -1e300
+        for v in range(nv):
+            xw, yw, zw, iw = to_window(poly[v], fst)
+            if not (xw == xw and yw == yw and zw == zw and iw == iw):
+                ok = False
+                break
+            win[v, 0] = xw
+            win[v, 1] = yw
+            win[v, 2] = zw
+            win[v, 3] = iw
+            fx[v] = snap(xw, one)
+            fy[v] = snap(yw, one)
+            xmin = min(xmin, xw)
+            xmax = max(xmax, xw)
+            ymin = min(ymin, yw)
+            ymax = max(ymax, yw)
+        if not ok:
+            continue
+        if xmax < rx0 - 1 or xmin > rx1 + 1 or ymax < ry0 - 1 or ymin > ry1 + 1:
+            continue
+        # Facing from the signed area of the whole (clipped) polygon.
+        area = np.int64(0)
+        for v in range(1, nv - 1):
+            area += (fx[v] - fx[0]) * (fy[v + 1] - fy[0]) - (fx[v + 1] - fx[0]) * (fy[v] - fy[0])
+        if area == 0:
+            continue
+        front = (area > 0) == front_pos
+        if cull == C.CULL_ALL or (cull == C.CULL_FRONT and front) or (cull == C.CULL_BACK and not front):
+            continue
+        if flat:
+            pv = prov[t]
+            for a in range(k):
+                flat_attr[a] = attrs[pv, a]
+        for v in range(1, nv - 1):
+            a0, a1, a2 = 0, v, v + 1
+            area2 = (fx[a1] - fx[a0]) * (fy[a2] - fy[a0]) - (fx[a2] - fx[a0]) * (fy[a1] - fy[a0])
+            if area2 == 0:
+                continue
+            if area2 < 0:
+                a1, a2 = a2, a1
+            if count == cap:
+                cap *= 2
+                ni = np.empty((cap, N_TRI_I), np.int64)
+                nf = np.empty((cap, 3 * nq), np.float64)
+                ni[:count] = tri_i[:count]
+                nf[:count] = tri_f[:count]
+                tri_i = ni
+                tri_f = nf
+            tri_i[count, T_X0] = fx[a0]
+            tri_i[count, T_Y0] = fy[a0]
+            tri_i[count, T_X1] = fx[a1]
+            tri_i[count, T_Y1] = fy[a1]
+            tri_i[count, T_X2] = fx[a2]
+            tri_i[count, T_Y2] = fy[a2]
+            tri_i[count, T_BACK] = 0 if front else 1
+            # Planes from the unsnapped positions (as llvmpipe): snapping moves a vertex by up
+            # to 1/512 pixel, which on a steep depth slope is hundreds of 24-bit units.
+            x0, y0 = win[a0, 0], win[a0, 1]
+            x1, y1 = win[a1, 0], win[a1, 1]
+            x2, y2 = win[a2, 0], win[a2, 1]
+            det = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+            if det == 0.0:
+                x0, y0 = fx[a0] / one, fy[a0] / one
+                x1, y1 = fx[a1] / one, fy[a1] / one
+                x2, y2 = fx[a2] / one, fy[a2] / one
+                det = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+            inv_det = 1.0 / det
+            row = tri_f[count]
+            _plane(0, win[a0, 2], win[a1, 2], win[a2, 2], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
+            if offset_on:
+                # Polygon offset: factor * max(|dz/dx|, |dz/dy|) + units * r (one depth unit).
+                mslope = max(abs(row[1]), abs(row[2]))
+                row[0] += fst[S.F_OFFSET_FACTOR] * mslope + fst[S.F_OFFSET_UNITS] * r_unit
+            if flat:
+                row[3] = 1.0
+                row[4] = 0.0
+                row[5] = 0.0
+                for a in range(k):
+                    row[6 + 3 * a] = flat_attr[a]
+                    row[7 + 3 * a] = 0.0
+                    row[8 + 3 * a] = 0.0
+            else:
+                # Perspective-correct attributes: interpolate a/w and 1/w linearly in the window.
+                _plane(1, win[a0, 3], win[a1, 3], win[a2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
+                for a in range(k):
+                    _plane(2 + a, poly[a0, 4 + a] * win[a0, 3], poly[a1, 4 + a] * win[a1, 3],
+                           poly[a2, 4 + a] * win[a2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
+            count += 1
+    return tri_i, tri_f, count
+
+
+@njit(cache=True)
+def _span_limits(A, K, t, AS, lo, hi):
+    """Narrow [lo, hi] to the pixel indices i with K + A*S*i >= t (AS = A*S)."""
+    if A > 0:
+        lo = max(lo, -((K - t) // AS))
+    elif A < 0:
+        hi = min(hi, (K - t) // (-AS))
+    elif K < t:
+        hi = lo - 1
+    return lo, hi
+
+
+@njit(cache=True)
+def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, row0, row1):
+    """Rasterize records [0, count) into rows [row0, row1) of the raster rectangle."""
+    sub = ist[S.I_SUBPIXEL_BITS]
+    one_i = np.int64(1) << sub
+    cen_i = np.int64(np.rint(fst[S.F_PIXEL_CENTER] * one_i))
+    rx0 = ist[S.I_RECT_X0]
+    rx1 = ist[S.I_RECT_X1]
+    row0 = max(row0, ist[S.I_RECT_Y0])
+    row1 = min(row1, ist[S.I_RECT_Y1])
+    dbits = ist[S.I_DEPTH_BITS]
+    dmax = float((np.int64(1) << dbits) - 1) if dbits > 0 else 0.0
+    zlo = min(fst[S.F_DEPTH_NEAR], fst[S.F_DEPTH_FAR])
+    zhi = max(fst[S.F_DEPTH_NEAR], fst[S.F_DEPTH_FAR])
+    zlo = max(zlo, 0.0)
+    zhi = min(zhi, 1.0)
+    need_depth = ist[S.I_DEPTH_TEST] != 0 and dbits > 0
+    need_color = ist[S.I_COLOR_WRITE] != 0 or ist[S.I_ALPHA_TEST] != 0
+    attr = np.zeros(max(k, 4))
+    for t in range(count):
+        X0 = tri_i[t, T_X0]
+        Y0 = tri_i[t, T_Y0]
+        X1 = tri_i[t, T_X1]
+        Y1 = tri_i[t, T_Y1]
+        X2 = tri_i[t, T_X2]
+        Y2 = tri_i[t, T_Y2]
+        back = tri_i[t, T_BACK] != 0
+        ymin = min(Y0, min(Y1, Y2))
+        ymax = max(Y0, max(Y1, Y2))
+        jlo = max(row0, -((cen_i - ymin) // one_i))
+        jhi = min(row1 - 1, (ymax - cen_i) // one_i)
+        if jlo > jhi:
+            continue
+        # Edges a->b with E = A*(px - Xa) + B*(py - Ya) > 0 inside; A = -(Yb - Ya), B = Xb - Xa.
+        A0 = -(Y1 - Y0)
+        B0 = X1 - X0
+        A1 = -(Y2 - Y1)
+        B1 = X2 - X1
+        A2 = -(Y0 - Y2)
+        B2 = X0 - X2
+        # Tie rule: a centre on the edge counts only for edges with interior towards +x or +row.
+        t0 = 0 if (A0 > 0 or (A0 == 0 and B0 > 0)) else 1
+        t1 = 0 if (A1 > 0 or (A1 == 0 and B1 > 0)) else 1
+        t2 = 0 if (A2 > 0 or (A2 == 0 and B2 > 0)) else 1
+        xmin = min(X0, min(X1, X2))
+        xmax = max(X0, max(X1, X2))
+        ilo0 = max(rx0, -((cen_i - xmin) // one_i))
+        ihi0 = min(rx1 - 1, (xmax - cen_i) // one_i)
+        if ilo0 > ihi0:
+            continue
+        pz0 = tri_f[t, 0]
+        pzx = tri_f[t, 1]
+        pzy = tri_f[t, 2]
+        for j in range(jlo, jhi + 1):
+            py = j * one_i + cen_i
+            K0 = A0 * (cen_i - X0) + B0 * (py - Y0)
+            K1 = A1 * (cen_i - X1) + B1 * (py - Y1)
+            K2 = A2 * (cen_i - X2) + B2 * (py - Y2)
+            lo, hi = _span_limits(A0, K0, t0, A0 * one_i, ilo0, ihi0)
+            lo, hi = _span_limits(A1, K1, t1, A1 * one_i, lo, hi)
+            lo, hi = _span_limits(A2, K2, t2, A2 * one_i, lo, hi)
+            for i in range(lo, hi + 1):
+                zq = 0
+                if need_depth:
+                    z = pz0 + pzx * i + pzy * j
+                    if z < zlo:
+                        z = zlo
+                    elif z > zhi:
+                        z = zhi
+                    zq = quantise_depth(z, dmax)
+                if need_color:
+                    base = 3
+                    w_ = 1.0 / (tri_f[t, base] + tri_f[t, base + 1] * i + tri_f[t, base + 2] * j)
+                    for a in range(k):
+                        b3 = 6 + 3 * a
+                        attr[a] = (tri_f[t, b3] + tri_f[t, b3 + 1] * i + tri_f[t, b3 + 2] * j) * w_
+                shade_fragment(i, j, zq, attr[0], attr[1], attr[2], attr[3], back, ist, fst, color, ds)
+
+
+@njit(cache=True)
+def raster_serial(tri_i, tri_f, count, k, ist, fst, color, ds):
+    raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, ist[S.I_RECT_Y0], ist[S.I_RECT_Y1])
+
+
+@njit(cache=True, parallel=True)
+def raster_banded(tri_i, tri_f, count, k, ist, fst, color, ds, nbands):
+    """Bands of rows in parallel; each band walks every record in order (no two threads share a pixel)."""
+    y0 = ist[S.I_RECT_Y0]
+    y1 = ist[S.I_RECT_Y1]
+    h = y1 - y0
+    for b in prange(nbands):
+        r0 = y0 + (h * b) // nbands
+        r1 = y0 + (h * (b + 1)) // nbands
+        raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, r0, r1)

@@ -1,0 +1,67 @@
+"""How a gl* function reaches its context and reports errors.
+
+Every entry point is wrapped by `gl_call`: it finds the current context, refuses calls
+that the spec forbids between glBegin and glEnd, flushes the pending batch before state
+is touched, and turns a raised `Fail` into the spec's behaviour (the call has no other
+effect; the error is recorded and, by default, raised as GLError).
+"""
+import functools
+
+from . import context
+from . import enums as E
+from .errors import GLError, raise_errors
+
+
+class Fail(Exception):
+    """Raised inside a gl* function to report a GL error."""
+
+    def __init__(self, code):
+        super().__init__(code)
+        self.code = code
+
+
+def record_error(st, code, name, args):
+    # One sticky flag: the first error is kept until glGetError reads it.
+    if raise_errors():
+        raise GLError(code, name, args)
+    if st.error == E.GL_NO_ERROR:
+        st.error = code
+
+
+def current_state(name, args):
+    ctx = context.current()
+    if ctx is None:
+        raise GLError(E.GL_INVALID_OPERATION, name + " (no current GL context)", args)
+    return ctx.state
+
+
+def gl_call(kind="state", in_begin=False):
+    """kind: 'state' (changes rasterization/fragment state), 'read' (needs drawing done),
+    'transform' (matrix or current-vertex state: no flush needed). in_begin: allowed
+    between glBegin and glEnd."""
+    def wrap(fn):
+        name = fn.__name__
+
+        @functools.wraps(fn)
+        def call(*args):
+            st = current_state(name, args)
+            if st.begin_mode is not None and not in_begin:
+                record_error(st, E.GL_INVALID_OPERATION, name, args)
+                return None
+            if kind == "state":
+                st.changed()
+            elif kind == "read":
+                st.flush()
+            try:
+                return fn(st, *args)
+            except Fail as f:
+                record_error(st, f.code, name, args)
+                return None
+        return call
+    return wrap
+
+
+def check_enum(value, allowed):
+    if value not in allowed:
+        raise Fail(E.GL_INVALID_ENUM)
+    return value

@@ -1,0 +1,317 @@
+"""glBegin/glEnd, current vertex attributes, glRect.
+
+Vertices are collected in Python lists (one append per call: the C API is per vertex
+too) and become one numpy batch at glEnd, where they are transformed and decomposed into
+core's primitives with the spec's provoking vertices (GL 1.5 table 2.6).
+"""
+import numpy as np
+
+from . import context
+from . import enums as E
+from ._call import Fail, check_enum, gl_call
+
+_PRIMITIVES = (E.GL_POINTS, E.GL_LINES, E.GL_LINE_LOOP, E.GL_LINE_STRIP, E.GL_TRIANGLES,
+               E.GL_TRIANGLE_STRIP, E.GL_TRIANGLE_FAN, E.GL_QUADS, E.GL_QUAD_STRIP, E.GL_POLYGON)
+
+
+def decompose(mode, n):
+    """(kind, indices, provoking) for n vertices of a GL primitive; indices int32."""
+    ar = np.arange
+    if mode == E.GL_POINTS:
+        idx = ar(n, dtype=np.int32)
+        return "points", idx, idx
+    if mode in (E.GL_LINES, E.GL_LINE_STRIP, E.GL_LINE_LOOP):
+        if mode == E.GL_LINES:
+            a = ar(0, n - 1, 2)
+            segs = np.stack([a, a + 1], axis=1)
+        elif n >= 2:
+            a = ar(n - 1)
+            segs = np.stack([a, a + 1], axis=1)
+            if mode == E.GL_LINE_LOOP:
+                segs = np.vstack([segs, [[n - 1, 0]]])
+        else:
+            segs = np.zeros((0, 2), np.int64)
+        prov = segs[:, 1].copy()
+        if mode == E.GL_LINE_LOOP and len(prov):
+            prov[-1] = 0  # the closing segment's provoking vertex is the first one
+        return "lines", segs.astype(np.int32), prov.astype(np.int32)
+    if mode == E.GL_TRIANGLES:
+        a = ar(0, n - 2, 3)
+        tris = np.stack([a, a + 1, a + 2], axis=1)
+        prov = a + 2
+    elif mode == E.GL_TRIANGLE_STRIP:
+        a = ar(max(n - 2, 0))
+        odd = a & 1
+        # Odd triangles swap their first two vertices to keep the strip's orientation.
+        tris = np.stack([a + odd, a + 1 - odd, a + 2], axis=1)
+        prov = a + 2
+    elif mode == E.GL_TRIANGLE_FAN:
+        a = ar(max(n - 2, 0))
+        tris = np.stack([np.zeros_like(a), a + 1, a + 2], axis=1)
+        prov = a + 2
+    elif mode == E.GL_QUADS:
+        q = ar(0, n - 3, 4)
+        # Split along the 0-2 diagonal, as Mesa does (measured: colours of a four-colour quad).
+        tris = np.stack([np.stack([q, q + 1, q + 2], axis=1),
+                         np.stack([q, q + 2, q + 3], axis=1)], axis=1).reshape(-1, 3)
+        prov = np.repeat(q + 3, 2)
+    elif mode == E.GL_QUAD_STRIP:
+        q = ar(0, n - 3, 2)
+        # Quad i is v(2i) v(2i+1) v(2i+3) v(2i+2) in polygon order.
+        tris = np.stack([np.stack([q, q + 1, q + 3], axis=1),
+                         np.stack([q, q + 3, q + 2], axis=1)], axis=1).reshape(-1, 3)
+        prov = np.repeat(q + 3, 2)
+    else:  # GL_POLYGON: a fan from the first vertex, which is also the provoking one
+        a = ar(max(n - 2, 0))
+        tris = np.stack([np.zeros_like(a), a + 1, a + 2], axis=1)
+        prov = np.zeros_like(a)
+    return "triangles", tris.reshape(-1, 3).astype(np.int32), np.asarray(prov, np.int32)
+
+
+@gl_call(kind="transform")
+def glBegin(st, mode):
+    check_enum(mode, _PRIMITIVES)
+    st.begin_mode = mode
+    st.verts = []
+    st.vcolors = []
+
+
+@gl_call(kind="transform", in_begin=True)
+def glEnd(st):
+    mode = st.begin_mode
+    if mode is None:
+        raise Fail(E.GL_INVALID_OPERATION)
+    st.begin_mode = None
+    verts, colors = st.verts, st.vcolors
+    st.verts, st.vcolors = [], []
+    n = len(verts)
+    if n == 0:
+        return
+    kind, idx, prov = decompose(mode, n)
+    if len(idx) == 0:
+        return
+    v = np.array(verts, np.float64)
+    mvp = st.matrix(E.GL_PROJECTION) @ st.matrix(E.GL_MODELVIEW)
+    clip = v @ mvp.T
+    # Colours are clamped per vertex, before rasterization (GL 1.x colour clamping).
+    attrs = np.clip(np.array(colors, np.float64), 0.0, 1.0)
+    st.submit(kind, clip, attrs, idx, prov)
+
+
+def _emit(x, y, z, w):
+    ctx = context.current()
+    if ctx is None:
+        return
+    st = ctx.state
+    if st.begin_mode is None:
+        return  # outside glBegin/glEnd a vertex has no effect
+    st.verts.append((x, y, z, w))
+    st.vcolors.append(st.color)
+
+
+def glVertex2f(x, y):
+    _emit(x, y, 0.0, 1.0)
+
+
+def glVertex3f(x, y, z):
+    _emit(x, y, z, 1.0)
+
+
+def glVertex4f(x, y, z, w):
+    _emit(x, y, z, w)
+
+
+def glVertex2fv(v):
+    _emit(v[0], v[1], 0.0, 1.0)
+
+
+def glVertex3fv(v):
+    _emit(v[0], v[1], v[2], 1.0)
+
+
+def glVertex4fv(v):
+    _emit(v[0], v[1], v[2], v[3])
+
+
+glVertex2d = glVertex2i = glVertex2s = glVertex2f
+glVertex3d = glVertex3i = glVertex3s = glVertex3f
+glVertex4d = glVertex4i = glVertex4s = glVertex4f
+glVertex2dv = glVertex2iv = glVertex2sv = glVertex2fv
+glVertex3dv = glVertex3iv = glVertex3sv = glVertex3fv
+glVertex4dv = glVertex4iv = glVertex4sv = glVertex4fv
+
+
+def glVertex(*v):
+    """PyOpenGL's polymorphic glVertex: 2, 3 or 4 coordinates, or one sequence."""
+    if len(v) == 1:
+        v = tuple(v[0])
+    _emit(v[0], v[1], v[2] if len(v) > 2 else 0.0, v[3] if len(v) > 3 else 1.0)
+
+
+# --- colour ------------------------------------------------------------------------------
+def _set_color(r, g, b, a):
+    ctx = context.current()
+    if ctx is not None:
+        ctx.state.color = (float(r), float(g), float(b), float(a))
+
+
+def glColor3f(r, g, b):
+    _set_color(r, g, b, 1.0)
+
+
+def glColor4f(r, g, b, a):
+    _set_color(r, g, b, a)
+
+
+def glColor3fv(v):
+    _set_color(v[0], v[1], v[2], 1.0)
+
+
+def glColor4fv(v):
+    _set_color(v[0], v[1], v[2], v[3])
+
+
+glColor3d = glColor3f
+glColor4d = glColor4f
+glColor3dv = glColor3fv
+glColor4dv = glColor4fv
+
+# Integer colour components map to [0, 1] (unsigned) or [-1, 1] (signed) as in GL 1.x table 2.6.
+_UB, _US, _UI = 255.0, 65535.0, 4294967295.0
+
+
+def glColor3ub(r, g, b):
+    _set_color(r / _UB, g / _UB, b / _UB, 1.0)
+
+
+def glColor4ub(r, g, b, a):
+    _set_color(r / _UB, g / _UB, b / _UB, a / _UB)
+
+
+def glColor3ubv(v):
+    glColor3ub(v[0], v[1], v[2])
+
+
+def glColor4ubv(v):
+    glColor4ub(v[0], v[1], v[2], v[3])
+
+
+def glColor3us(r, g, b):
+    _set_color(r / _US, g / _US, b / _US, 1.0)
+
+
+def glColor4us(r, g, b, a):
+    _set_color(r / _US, g / _US, b / _US, a / _US)
+
+
+def glColor3ui(r, g, b):
+    _set_color(r / _UI, g / _UI, b / _UI, 1.0)
+
+
+def glColor4ui(r, g, b, a):
+    _set_color(r / _UI, g / _UI, b / _UI, a / _UI)
+
+
+def _signed(c, bits):
+    return (2.0 * c + 1.0) / ((1 << bits) - 1)
+
+
+def glColor3b(r, g, b):
+    _set_color(_signed(r, 8), _signed(g, 8), _signed(b, 8), 1.0)
+
+
+def glColor4b(r, g, b, a):
+    _set_color(_signed(r, 8), _signed(g, 8), _signed(b, 8), _signed(a, 8))
+
+
+def glColor3s(r, g, b):
+    _set_color(_signed(r, 16), _signed(g, 16), _signed(b, 16), 1.0)
+
+
+def glColor4s(r, g, b, a):
+    _set_color(_signed(r, 16), _signed(g, 16), _signed(b, 16), _signed(a, 16))
+
+
+def glColor3i(r, g, b):
+    _set_color(_signed(r, 32), _signed(g, 32), _signed(b, 32), 1.0)
+
+
+def glColor4i(r, g, b, a):
+    _set_color(_signed(r, 32), _signed(g, 32), _signed(b, 32), _signed(a, 32))
+
+
+def glColor(*c):
+    """PyOpenGL's polymorphic glColor (floats): 3 or 4 components, or one sequence."""
+    if len(c) == 1:
+        c = tuple(c[0])
+    _set_color(c[0], c[1], c[2], c[3] if len(c) > 3 else 1.0)
+
+
+# --- normal and texture coordinates (recorded; lighting and texturing use them later) ------
+def glNormal3f(x, y, z):
+    ctx = context.current()
+    if ctx is not None:
+        ctx.state.normal = (float(x), float(y), float(z))
+
+
+def glNormal3fv(v):
+    glNormal3f(v[0], v[1], v[2])
+
+
+glNormal3d = glNormal3i = glNormal3s = glNormal3b = glNormal3f
+glNormal3dv = glNormal3fv
+
+
+def _set_texcoord(s, t=0.0, r=0.0, q=1.0):
+    ctx = context.current()
+    if ctx is not None:
+        ctx.state.texcoord = (float(s), float(t), float(r), float(q))
+
+
+def glTexCoord1f(s):
+    _set_texcoord(s)
+
+
+def glTexCoord2f(s, t):
+    _set_texcoord(s, t)
+
+
+def glTexCoord3f(s, t, r):
+    _set_texcoord(s, t, r)
+
+
+def glTexCoord4f(s, t, r, q):
+    _set_texcoord(s, t, r, q)
+
+
+def glTexCoord2fv(v):
+    _set_texcoord(v[0], v[1])
+
+
+glTexCoord1d = glTexCoord1f
+glTexCoord2d = glTexCoord2i = glTexCoord2s = glTexCoord2f
+glTexCoord3d = glTexCoord3f
+glTexCoord4d = glTexCoord4f
+glTexCoord2dv = glTexCoord2fv
+
+
+# --- rectangles --------------------------------------------------------------------------
+@gl_call(kind="transform")
+def glRectf(st, x1, y1, x2, y2):
+    # The spec defines glRect as this polygon.
+    glBegin(E.GL_POLYGON)
+    glVertex2f(x1, y1)
+    glVertex2f(x2, y1)
+    glVertex2f(x2, y2)
+    glVertex2f(x1, y2)
+    glEnd()
+
+
+def glRectfv(v1, v2):
+    glRectf(v1[0], v1[1], v2[0], v2[1])
+
+
+glRectd = glRecti = glRects = glRectf
+glRectdv = glRectiv = glRectsv = glRectfv
+
+__all__ = [n for n in dir() if n.startswith("gl")]

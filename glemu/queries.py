@@ -1,0 +1,295 @@
+"""State queries and glReadPixels, returning numpy values shaped as PyOpenGL shapes them.
+
+Each queryable name maps to a getter and a kind that decides the spec's conversions
+(GL 1.5 section 6.1.2): 'b' boolean, 'i' integer or enum, 'f' float (rounded for integer
+queries), 'n' normalised float (colours, depth range and clear value, alpha reference,
+normals: mapped linearly onto the integer range), 'm' a matrix (column-major).
+"""
+import numpy as np
+
+from . import enums as E
+from ._call import Fail, check_enum, gl_call
+from .state import MAX_STACK, MAX_VIEWPORT_DIM
+
+VENDOR = b"stencilemu"
+RENDERER = b"glemu software rasterizer"
+VERSION = b"1.1 glemu 0.1"
+# Only what is really implemented.
+EXTENSIONS = b"GL_EXT_stencil_wrap GL_EXT_blend_color"
+
+
+def _fb(st):
+    return st.ctx.fb
+
+
+def _stencil_max(st):
+    return (1 << _fb(st).stencil_bits) - 1
+
+
+def _uint_as_int(v):
+    # Mesa converts unsigned state beyond INT_MAX by clamping, not by wrapping.
+    return min(int(v), 0x7FFFFFFF)
+
+
+_GETTERS = {
+    E.GL_CURRENT_COLOR: ("n", lambda st: st.color),
+    E.GL_CURRENT_NORMAL: ("n", lambda st: st.normal),
+    E.GL_CURRENT_TEXTURE_COORDS: ("f", lambda st: st.texcoord),
+    E.GL_POINT_SIZE: ("f", lambda st: (st.point_size,)),
+    E.GL_LINE_WIDTH: ("f", lambda st: (st.line_width,)),
+    E.GL_POINT_SIZE_RANGE: ("f", lambda st: (1.0, 255.0)),
+    E.GL_ALIASED_POINT_SIZE_RANGE: ("f", lambda st: (1.0, 255.0)),
+    E.GL_POINT_SIZE_GRANULARITY: ("f", lambda st: (1.0,)),
+    E.GL_LINE_WIDTH_RANGE: ("f", lambda st: (1.0, 255.0)),
+    E.GL_ALIASED_LINE_WIDTH_RANGE: ("f", lambda st: (1.0, 255.0)),
+    E.GL_LINE_WIDTH_GRANULARITY: ("f", lambda st: (1.0,)),
+    E.GL_CULL_FACE_MODE: ("i", lambda st: (st.cull_face,)),
+    E.GL_FRONT_FACE: ("i", lambda st: (st.front_face,)),
+    E.GL_SHADE_MODEL: ("i", lambda st: (st.shade_model,)),
+    E.GL_DEPTH_RANGE: ("n", lambda st: st.depth_range),
+    E.GL_DEPTH_WRITEMASK: ("b", lambda st: (st.depth_write,)),
+    E.GL_DEPTH_CLEAR_VALUE: ("n", lambda st: (st.clear_depth,)),
+    E.GL_DEPTH_FUNC: ("i", lambda st: (st.depth_func,)),
+    E.GL_STENCIL_CLEAR_VALUE: ("i", lambda st: (st.clear_stencil & _stencil_max(st),)),
+    E.GL_STENCIL_FUNC: ("i", lambda st: (st.stencil_func,)),
+    E.GL_STENCIL_VALUE_MASK: ("i", lambda st: (_uint_as_int(st.stencil_value_mask),)),
+    E.GL_STENCIL_FAIL: ("i", lambda st: (st.stencil_fail,)),
+    E.GL_STENCIL_PASS_DEPTH_FAIL: ("i", lambda st: (st.stencil_zfail,)),
+    E.GL_STENCIL_PASS_DEPTH_PASS: ("i", lambda st: (st.stencil_zpass,)),
+    # The reference is reported clamped to the stencil range, as Mesa does.
+    E.GL_STENCIL_REF: ("i", lambda st: (min(max(st.stencil_ref, 0), _stencil_max(st)),)),
+    E.GL_STENCIL_WRITEMASK: ("i", lambda st: (st.stencil_write_mask & _stencil_max(st),)),
+    E.GL_MATRIX_MODE: ("i", lambda st: (st.matrix_mode,)),
+    E.GL_VIEWPORT: ("i", lambda st: st.viewport),
+    E.GL_MODELVIEW_STACK_DEPTH: ("i", lambda st: (len(st.stacks[E.GL_MODELVIEW]),)),
+    E.GL_PROJECTION_STACK_DEPTH: ("i", lambda st: (len(st.stacks[E.GL_PROJECTION]),)),
+    E.GL_TEXTURE_STACK_DEPTH: ("i", lambda st: (len(st.stacks[E.GL_TEXTURE]),)),
+    E.GL_MODELVIEW_MATRIX: ("m", lambda st: st.matrix(E.GL_MODELVIEW)),
+    E.GL_PROJECTION_MATRIX: ("m", lambda st: st.matrix(E.GL_PROJECTION)),
+    E.GL_TEXTURE_MATRIX: ("m", lambda st: st.matrix(E.GL_TEXTURE)),
+    E.GL_ALPHA_TEST_FUNC: ("i", lambda st: (st.alpha_func,)),
+    E.GL_ALPHA_TEST_REF: ("n", lambda st: (st.alpha_ref,)),
+    E.GL_BLEND_SRC: ("i", lambda st: (st.blend_src,)),
+    E.GL_BLEND_DST: ("i", lambda st: (st.blend_dst,)),
+    E.GL_BLEND_COLOR: ("n", lambda st: st.blend_color),
+    E.GL_SCISSOR_BOX: ("i", lambda st: st.scissor),
+    E.GL_COLOR_CLEAR_VALUE: ("n", lambda st: st.clear_color),
+    E.GL_COLOR_WRITEMASK: ("b", lambda st: st.color_mask),
+    E.GL_DOUBLEBUFFER: ("b", lambda st: (st.ctx.double,)),
+    E.GL_STEREO: ("b", lambda st: (False,)),
+    E.GL_RGBA_MODE: ("b", lambda st: (True,)),
+    E.GL_INDEX_MODE: ("b", lambda st: (False,)),
+    E.GL_MAX_MODELVIEW_STACK_DEPTH: ("i", lambda st: (MAX_STACK[E.GL_MODELVIEW],)),
+    E.GL_MAX_PROJECTION_STACK_DEPTH: ("i", lambda st: (MAX_STACK[E.GL_PROJECTION],)),
+    E.GL_MAX_TEXTURE_STACK_DEPTH: ("i", lambda st: (MAX_STACK[E.GL_TEXTURE],)),
+    E.GL_MAX_VIEWPORT_DIMS: ("i", lambda st: (MAX_VIEWPORT_DIM, MAX_VIEWPORT_DIM)),
+    E.GL_SUBPIXEL_BITS: ("i", lambda st: (8,)),
+    E.GL_RED_BITS: ("i", lambda st: (8,)),
+    E.GL_GREEN_BITS: ("i", lambda st: (8,)),
+    E.GL_BLUE_BITS: ("i", lambda st: (8,)),
+    E.GL_ALPHA_BITS: ("i", lambda st: (_fb(st).alpha_bits,)),
+    E.GL_DEPTH_BITS: ("i", lambda st: (_fb(st).depth_bits,)),
+    E.GL_STENCIL_BITS: ("i", lambda st: (_fb(st).stencil_bits,)),
+    E.GL_ACCUM_RED_BITS: ("i", lambda st: (_fb(st).accum_bits,)),
+    E.GL_ACCUM_GREEN_BITS: ("i", lambda st: (_fb(st).accum_bits,)),
+    E.GL_ACCUM_BLUE_BITS: ("i", lambda st: (_fb(st).accum_bits,)),
+    E.GL_ACCUM_ALPHA_BITS: ("i", lambda st: (_fb(st).accum_bits,)),
+    E.GL_INDEX_BITS: ("i", lambda st: (0,)),
+    E.GL_AUX_BUFFERS: ("i", lambda st: (0,)),
+    E.GL_DRAW_BUFFER: ("i", lambda st: (st.draw_buffer,)),
+    E.GL_READ_BUFFER: ("i", lambda st: (st.read_buffer,)),
+    E.GL_POLYGON_OFFSET_FACTOR: ("f", lambda st: (st.polygon_offset[0],)),
+    E.GL_POLYGON_OFFSET_UNITS: ("f", lambda st: (st.polygon_offset[1],)),
+    E.GL_RENDER_MODE: ("i", lambda st: (E.GL_RENDER,)),
+    E.GL_PACK_ALIGNMENT: ("i", lambda st: (st.pixel_store.get(E.GL_PACK_ALIGNMENT, 4),)),
+    E.GL_UNPACK_ALIGNMENT: ("i", lambda st: (st.pixel_store.get(E.GL_UNPACK_ALIGNMENT, 4),)),
+    E.GL_PERSPECTIVE_CORRECTION_HINT: ("i", lambda st: (st.hints.get(E.GL_PERSPECTIVE_CORRECTION_HINT, E.GL_DONT_CARE),)),
+}
+for _cap in list(__import__("glemu.state", fromlist=["CAPABILITIES"]).CAPABILITIES):
+    _GETTERS.setdefault(_cap, ("b", (lambda c: lambda st: (st.enabled[c],))(_cap)))
+
+_INT_MAX = 2 ** 31 - 1
+
+
+def _to_int(kind, values):
+    if kind == "n":
+        # Colour-like values map [-1, 1] linearly onto the integer range.
+        return [int(np.clip(np.rint(((2.0 ** 32 - 1) * v - 1) / 2), -_INT_MAX - 1, _INT_MAX)) for v in values]
+    if kind in ("f", "m"):
+        return [int(np.clip(np.rint(v), -_INT_MAX - 1, _INT_MAX)) for v in values]
+    return [int(v) for v in values]
+
+
+def _query(st, pname, out):
+    if pname not in _GETTERS:
+        raise Fail(E.GL_INVALID_ENUM)
+    kind, getter = _GETTERS[pname]
+    v = getter(st)
+    if kind == "m":
+        # GL returns column-major: PyOpenGL's (4, 4) array has one column per row.
+        values = np.asarray(v, np.float64).T.reshape(-1)
+    else:
+        values = [float(x) if kind in ("f", "n") else int(x) for x in v]
+    if out == "b":
+        arr = np.array([1 if x != 0 else 0 for x in values], np.uint8)
+    elif out == "i":
+        arr = np.array(_to_int(kind, values), np.int32)
+    elif out == "f":
+        arr = np.array(values, np.float32)
+    else:
+        arr = np.array(values, np.float64)
+    if kind == "m":
+        return arr.reshape(4, 4)
+    return arr[0] if arr.size == 1 else arr
+
+
+@gl_call(kind="read")
+def glGetIntegerv(st, pname):
+    return _query(st, pname, "i")
+
+
+@gl_call(kind="read")
+def glGetFloatv(st, pname):
+    return _query(st, pname, "f")
+
+
+@gl_call(kind="read")
+def glGetDoublev(st, pname):
+    return _query(st, pname, "d")
+
+
+@gl_call(kind="read")
+def glGetBooleanv(st, pname):
+    return _query(st, pname, "b")
+
+
+glGetInteger = glGetIntegerv
+glGetFloat = glGetFloatv
+glGetDouble = glGetDoublev
+glGetBoolean = glGetBooleanv
+
+
+@gl_call(kind="read")
+def glIsEnabled(st, cap):
+    if cap not in st.enabled:
+        raise Fail(E.GL_INVALID_ENUM)
+    return np.uint8(st.enabled[cap])
+
+
+@gl_call(kind="read")
+def glGetError(st):
+    err, st.error = st.error, E.GL_NO_ERROR
+    return err
+
+
+@gl_call(kind="read")
+def glGetString(st, name):
+    strings = {E.GL_VENDOR: VENDOR, E.GL_RENDERER: RENDERER, E.GL_VERSION: VERSION,
+               E.GL_EXTENSIONS: EXTENSIONS}
+    if name not in strings:
+        raise Fail(E.GL_INVALID_ENUM)
+    return strings[name]
+
+
+_PIXEL_STORE = (E.GL_PACK_ALIGNMENT, E.GL_UNPACK_ALIGNMENT, E.GL_PACK_ROW_LENGTH, E.GL_PACK_SKIP_ROWS,
+                E.GL_PACK_SKIP_PIXELS, E.GL_UNPACK_ROW_LENGTH, E.GL_UNPACK_SKIP_ROWS,
+                E.GL_UNPACK_SKIP_PIXELS, E.GL_PACK_SWAP_BYTES, E.GL_PACK_LSB_FIRST,
+                E.GL_UNPACK_SWAP_BYTES, E.GL_UNPACK_LSB_FIRST)
+
+
+@gl_call()
+def glPixelStorei(st, pname, param):
+    check_enum(pname, _PIXEL_STORE)
+    if pname in (E.GL_PACK_ALIGNMENT, E.GL_UNPACK_ALIGNMENT) and param not in (1, 2, 4, 8):
+        raise Fail(E.GL_INVALID_VALUE)
+    if param < 0:
+        raise Fail(E.GL_INVALID_VALUE)
+    st.pixel_store[pname] = int(param)
+
+
+glPixelStoref = glPixelStorei
+
+# --- glReadPixels ------------------------------------------------------------------------
+_COLOR_FORMATS = {E.GL_RGBA: [0, 1, 2, 3], E.GL_RGB: [0, 1, 2], E.GL_RED: [0], E.GL_GREEN: [1],
+                  E.GL_BLUE: [2], E.GL_ALPHA: [3], E.GL_BGR: [2, 1, 0], E.GL_BGRA: [2, 1, 0, 3],
+                  E.GL_LUMINANCE: None, E.GL_LUMINANCE_ALPHA: None}
+_TYPES = {E.GL_UNSIGNED_BYTE: np.uint8, E.GL_BYTE: np.int8, E.GL_UNSIGNED_SHORT: np.uint16,
+          E.GL_SHORT: np.int16, E.GL_UNSIGNED_INT: np.uint32, E.GL_INT: np.int32, E.GL_FLOAT: np.float32}
+
+
+def _from_unit(values, type_):
+    """Floats in [0, 1] to the pixel type (GL 1.x table 2.9 inverse)."""
+    dt = _TYPES[type_]
+    if type_ == E.GL_FLOAT:
+        return values.astype(np.float32)
+    info = np.iinfo(dt)
+    if info.min == 0:
+        return np.rint(values * float(info.max)).astype(dt)
+    return np.rint((values * (2.0 ** info.bits - 1) - 1) / 2).clip(info.min, info.max).astype(dt)
+
+
+def _window_region(fb_h, fb_w, x, y, w, h, plane, channels):
+    """Copy of the (h, w[, c]) region with pixels outside the window set to zero."""
+    shape = (h, w) + ((channels,) if channels else ())
+    out = np.zeros(shape, plane.dtype)
+    x0, y0, x1, y1 = max(x, 0), max(y, 0), min(x + w, fb_w), min(y + h, fb_h)
+    if x0 < x1 and y0 < y1:
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = plane[y0:y1, x0:x1]
+    return out
+
+
+@gl_call(kind="read")
+def glReadPixels(st, x, y, width, height, format, type, array=None):
+    if width < 0 or height < 0:
+        raise Fail(E.GL_INVALID_VALUE)
+    if type not in _TYPES:
+        raise Fail(E.GL_INVALID_ENUM)
+    fb = st.ctx.fb
+    x, y, width, height = int(x), int(y), int(width), int(height)
+    if format in _COLOR_FORMATS:
+        rgba = _window_region(fb.height, fb.width, x, y, width, height, st.read_color_buffer(), 4)
+        unit = rgba.astype(np.float64) / 255.0
+        if format == E.GL_LUMINANCE:
+            unit = np.minimum(unit[..., :3].sum(axis=-1), 1.0)[..., None]
+        elif format == E.GL_LUMINANCE_ALPHA:
+            unit = np.stack([np.minimum(unit[..., :3].sum(axis=-1), 1.0), unit[..., 3]], axis=-1)
+        else:
+            unit = unit[..., _COLOR_FORMATS[format]]
+        if type == E.GL_UNSIGNED_BYTE:
+            data = rgba[..., _COLOR_FORMATS[format]] if _COLOR_FORMATS[format] else _from_unit(unit, type)
+        else:
+            data = _from_unit(unit, type)
+        comps = data.shape[-1]
+    elif format == E.GL_DEPTH_COMPONENT:
+        if fb.depth_bits == 0:
+            raise Fail(E.GL_INVALID_OPERATION)
+        d = _window_region(fb.height, fb.width, x, y, width, height, fb.depth_values(), 0)
+        dmax = fb.ds_format.depth_max
+        if type == E.GL_FLOAT:
+            data = (d.astype(np.float64) / dmax).astype(np.float32)
+        elif type in (E.GL_UNSIGNED_INT, E.GL_UNSIGNED_SHORT, E.GL_UNSIGNED_BYTE):
+            # Exact integer rescale of depth_bits onto the type's range, rounded.
+            tmax = np.iinfo(_TYPES[type]).max
+            data = ((d.astype(np.uint64) * np.uint64(tmax) + np.uint64(dmax // 2)) // np.uint64(dmax)).astype(_TYPES[type])
+        else:
+            data = _from_unit(d.astype(np.float64) / dmax, type)
+        comps = 1
+    elif format == E.GL_STENCIL_INDEX:
+        if fb.stencil_bits == 0:
+            raise Fail(E.GL_INVALID_OPERATION)
+        s = _window_region(fb.height, fb.width, x, y, width, height, fb.stencil_values(), 0)
+        if type == E.GL_FLOAT:
+            data = s.astype(np.float32)
+        else:
+            info = np.iinfo(_TYPES[type])
+            data = (s.astype(np.int64) & info.max).astype(_TYPES[type]) if info.min == 0 else \
+                s.clip(0, info.max).astype(_TYPES[type])
+        comps = 1
+    else:
+        raise Fail(E.GL_INVALID_ENUM)
+    # PyOpenGL's shape: (width, height[, components]) over the bottom-up rows in memory order.
+    data = np.ascontiguousarray(data)
+    return data.reshape((width, height) + ((comps,) if comps > 1 else ()))
+
+
+__all__ = [n for n in dir() if n.startswith("gl")]
