@@ -15,7 +15,7 @@ from . import codes as C
 from . import state as S
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def compare(func, a, b):
     """`a FUNC b`. Stencil: a = ref & mask, b = stored & mask. Depth: a = incoming, b = stored."""
     if func == C.LESS:
@@ -35,7 +35,7 @@ def compare(func, a, b):
     return False
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def stencil_op(op, s, ref, smax):
     """The new stencil value for stored value s, before the write mask. smax = 2^bits - 1."""
     if op == C.KEEP:
@@ -57,7 +57,7 @@ def stencil_op(op, s, ref, smax):
     return s
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def masked(old, new, mask):
     """Write through a bit mask: bits set in mask come from new, the others stay."""
     return (old & ~mask) | (new & mask)
@@ -104,14 +104,18 @@ def blend_factor(f, sr, sg, sb, sa, dr, dg, db, da, cr, cg, cb, ca, comp, is_alp
     return 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def quantise_depth(z, dmax):
-    """Window depth in [0, 1] to the plane's integer. Truncation, as llvmpipe converts
-    (measured against it: rounding to nearest left us one unit high on half the pixels)."""
-    return np.int64(z * dmax)
+    """Window depth in [0, 1] to the plane's integer, as llvmpipe converts it: the product
+    z * (2^bits - 1) computed in float32 and rounded to nearest even (measured on Mesa 22:
+    this matches its draws and clears at z = 0.1, 1/3, 0.37, 0.5, ...). Planes wider than
+    float32's mantissa round in float64."""
+    if dmax <= 16777215.0:
+        return np.int64(np.rint(np.float32(np.float32(z) * np.float32(dmax))))
+    return np.int64(np.rint(z * dmax))
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def to_unorm8(c):
     if c <= 0.0:
         return 0
@@ -120,7 +124,7 @@ def to_unorm8(c):
     return int(c * 255.0 + 0.5)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def clamp01(c):
     if c < 0.0:
         return 0.0
@@ -129,79 +133,44 @@ def clamp01(c):
     return c
 
 
-@njit(cache=True)
-def shade_fragment(i, j, zq, r, g, b, a, back, ist, fst, color, ds):
-    """Run one fragment through the per-fragment operations and write what survives.
+@njit(cache=True, inline='always')
+def depth_stencil_update(word, zq, stencil_on, depth_on, sfunc, ref, vmask, sfail, zfail, zpass,
+                         wmask, smax, sshift, dfunc, dwrite, dmax, dshift):
+    """Stencil test, then depth test, the stencil op chosen by the outcome; pure on scalars.
 
-    zq is the window depth already quantised to the plane's depth bits. back selects the
-    back-face stencil state. Returns True if the fragment reached the colour buffer stage.
+    word is the packed depth/stencil word; vmask and wmask are already cut to the stencil
+    bits, wmask shifted into place. Returns (new_word, alive).
     """
-    # Alpha test: fragment alpha FUNC reference (both clamped to [0, 1]).
-    if ist[S.I_ALPHA_TEST]:
-        if not compare(ist[S.I_ALPHA_FUNC], clamp01(a), fst[S.F_ALPHA_REF]):
-            return False
+    s = (word >> sshift) & smax
+    if stencil_on:
+        # Stencil test: (ref & mask) FUNC (stored & mask); on failure apply sfail and kill.
+        if not compare(sfunc, ref & vmask, s & vmask):
+            return masked(word, stencil_op(sfail, s, ref, smax) << sshift, wmask), False
+    new_word = word
+    # Depth test: incoming FUNC stored; without depth testing the fragment passes.
+    zpassed = True
+    if depth_on:
+        zpassed = compare(dfunc, zq, (word >> dshift) & dmax)
+        if zpassed and dwrite:
+            new_word = masked(new_word, zq << dshift, dmax << dshift)
+    if stencil_on:
+        op = zpass if zpassed else zfail
+        new_word = masked(new_word, stencil_op(op, s, ref, smax) << sshift, wmask)
+    return new_word, zpassed
 
-    sbits = ist[S.I_STENCIL_BITS]
-    dbits = ist[S.I_DEPTH_BITS]
-    stencil_on = ist[S.I_STENCIL_TEST] != 0 and sbits > 0
-    depth_on = ist[S.I_DEPTH_TEST] != 0 and dbits > 0
-    if stencil_on or depth_on:
-        word = int(ds[j, i])
-        new_word = word
-        sshift = ist[S.I_STENCIL_SHIFT]
-        smax = (1 << sbits) - 1
-        face = S.STENCIL_BACK if back else 0
-        s = 0
-        ref = 0
-        wmask = 0
-        if stencil_on:
-            s = (word >> sshift) & smax
-            ref = ist[S.I_STENCIL_REF + face]
-            vmask = ist[S.I_STENCIL_VALUE_MASK + face] & smax
-            wmask = (ist[S.I_STENCIL_WRITE_MASK + face] & smax) << sshift
-            # Stencil test: (ref & mask) FUNC (stored & mask); on failure apply sfail and kill.
-            if not compare(ist[S.I_STENCIL_FUNC + face], ref & vmask, s & vmask):
-                ns = stencil_op(ist[S.I_STENCIL_SFAIL + face], s, ref, smax)
-                ds[j, i] = masked(word, ns << sshift, wmask)
-                return False
-        # Depth test: incoming FUNC stored; without depth testing the fragment passes.
-        zpass = True
-        if depth_on:
-            dshift = ist[S.I_DEPTH_SHIFT]
-            dmax = (1 << dbits) - 1
-            d = (word >> dshift) & dmax
-            zpass = compare(ist[S.I_DEPTH_FUNC], zq, d)
-            if zpass and ist[S.I_DEPTH_WRITE]:
-                new_word = masked(new_word, zq << dshift, dmax << dshift)
-        if stencil_on:
-            op = ist[S.I_STENCIL_ZPASS + face] if zpass else ist[S.I_STENCIL_ZFAIL + face]
-            ns = stencil_op(op, s, ref, smax)
-            new_word = masked(new_word, ns << sshift, wmask)
-        if new_word != word:
-            ds[j, i] = new_word
-        if not zpass:
-            return False
 
-    cmask = ist[S.I_COLOR_WRITE]
-    if cmask == 0:
-        return True
+@njit(cache=True)
+def color_update(color, j, i, r, g, b, a, cmask, blend, srgb, drgb, sal, dal, cr, cg, cb, ca):
+    """Blending and the colour write mask for one fragment that passed every test."""
     r = clamp01(r)
     g = clamp01(g)
     b = clamp01(b)
     a = clamp01(a)
-    if ist[S.I_BLEND]:
+    if blend:
         dr = color[j, i, 0] / 255.0
         dg = color[j, i, 1] / 255.0
         db = color[j, i, 2] / 255.0
         da = color[j, i, 3] / 255.0
-        cr = fst[S.F_BLEND_COLOR]
-        cg = fst[S.F_BLEND_COLOR + 1]
-        cb = fst[S.F_BLEND_COLOR + 2]
-        ca = fst[S.F_BLEND_COLOR + 3]
-        srgb = ist[S.I_BLEND_SRC_RGB]
-        drgb = ist[S.I_BLEND_DST_RGB]
-        sal = ist[S.I_BLEND_SRC_A]
-        dal = ist[S.I_BLEND_DST_A]
         nr = r * blend_factor(srgb, r, g, b, a, dr, dg, db, da, cr, cg, cb, ca, 0, False) \
             + dr * blend_factor(drgb, r, g, b, a, dr, dg, db, da, cr, cg, cb, ca, 0, False)
         ng = g * blend_factor(srgb, r, g, b, a, dr, dg, db, da, cr, cg, cb, ca, 1, False) \
@@ -211,7 +180,6 @@ def shade_fragment(i, j, zq, r, g, b, a, back, ist, fst, color, ds):
         na = a * blend_factor(sal, r, g, b, a, dr, dg, db, da, cr, cg, cb, ca, 3, True) \
             + da * blend_factor(dal, r, g, b, a, dr, dg, db, da, cr, cg, cb, ca, 3, True)
         r, g, b, a = nr, ng, nb, na
-    # Colour write mask.
     if cmask & C.WRITE_R:
         color[j, i, 0] = to_unorm8(r)
     if cmask & C.WRITE_G:
@@ -220,4 +188,79 @@ def shade_fragment(i, j, zq, r, g, b, a, back, ist, fst, color, ds):
         color[j, i, 2] = to_unorm8(b)
     if cmask & C.WRITE_A:
         color[j, i, 3] = to_unorm8(a)
+
+
+@njit(cache=True)
+def stencil_face_state(ist, back):
+    """(func, ref, value mask, sfail, zfail, zpass, shifted write mask) of one face, cut to the bits."""
+    sbits = ist[S.I_STENCIL_BITS]
+    smax = (1 << sbits) - 1
+    face = S.STENCIL_BACK if back else 0
+    return (ist[S.I_STENCIL_FUNC + face], ist[S.I_STENCIL_REF + face],
+            ist[S.I_STENCIL_VALUE_MASK + face] & smax, ist[S.I_STENCIL_SFAIL + face],
+            ist[S.I_STENCIL_ZFAIL + face], ist[S.I_STENCIL_ZPASS + face],
+            (ist[S.I_STENCIL_WRITE_MASK + face] & smax) << ist[S.I_STENCIL_SHIFT])
+
+
+@njit(cache=True, inline='always')
+def compare_bits(func, a, b):
+    """`a FUNC b` without branches: core's codes are bit sets of LESS=1, EQUAL=2, GREATER=4."""
+    return (func >> ((a >= b) + (a > b))) & 1
+
+
+@njit(cache=True)
+def stencil_tables(ist):
+    """Per face and outcome (0 sfail, 1 zfail, 2 zpass), the stored stencil value each
+    stored value becomes, the op and the write mask already applied.
+
+    Shape (2, 3, 2^bits). With the stencil test off every entry keeps its value. This
+    is the fast twin of stencil_op + masked, used for planes of at most 8 stencil bits.
+    """
+    sbits = ist[S.I_STENCIL_BITS]
+    smax = (1 << sbits) - 1
+    on = ist[S.I_STENCIL_TEST] != 0 and sbits > 0
+    table = np.empty((2, 3, smax + 1), np.int64)
+    for f in range(2):
+        face = S.STENCIL_BACK if f else 0
+        ref = ist[S.I_STENCIL_REF + face]
+        wm = ist[S.I_STENCIL_WRITE_MASK + face] & smax
+        for outcome in range(3):
+            op = ist[S.I_STENCIL_SFAIL + face + outcome]
+            for s in range(smax + 1):
+                table[f, outcome, s] = masked(s, stencil_op(op, s, ref, smax), wm) if on else s
+    return table
+
+
+@njit(cache=True)
+def shade_fragment(i, j, zq, r, g, b, a, back, ist, fst, color, ds):
+    """One fragment through every per-fragment operation, state read from the vectors.
+
+    The triangle rasterizer inlines the same steps with the state hoisted out of its
+    loops; points and lines use this. zq is the window depth already quantised.
+    """
+    # Alpha test: fragment alpha FUNC reference (both clamped to [0, 1]).
+    if ist[S.I_ALPHA_TEST]:
+        if not compare(ist[S.I_ALPHA_FUNC], clamp01(a), fst[S.F_ALPHA_REF]):
+            return False
+    sbits = ist[S.I_STENCIL_BITS]
+    dbits = ist[S.I_DEPTH_BITS]
+    stencil_on = ist[S.I_STENCIL_TEST] != 0 and sbits > 0
+    depth_on = ist[S.I_DEPTH_TEST] != 0 and dbits > 0
+    if stencil_on or depth_on:
+        sfunc, ref, vmask, sfail, zfail, zpass, wmask = stencil_face_state(ist, back)
+        word = np.int64(ds[j, i])
+        new_word, alive = depth_stencil_update(
+            word, zq, stencil_on, depth_on, sfunc, ref, vmask, sfail, zfail, zpass, wmask,
+            (1 << sbits) - 1, ist[S.I_STENCIL_SHIFT], ist[S.I_DEPTH_FUNC], ist[S.I_DEPTH_WRITE] != 0,
+            (np.int64(1) << dbits) - 1, ist[S.I_DEPTH_SHIFT])
+        if new_word != word:
+            ds[j, i] = new_word
+        if not alive:
+            return False
+    cmask = ist[S.I_COLOR_WRITE]
+    if cmask != 0:
+        color_update(color, j, i, r, g, b, a, cmask, ist[S.I_BLEND] != 0,
+                     ist[S.I_BLEND_SRC_RGB], ist[S.I_BLEND_DST_RGB], ist[S.I_BLEND_SRC_A],
+                     ist[S.I_BLEND_DST_A], fst[S.F_BLEND_COLOR], fst[S.F_BLEND_COLOR + 1],
+                     fst[S.F_BLEND_COLOR + 2], fst[S.F_BLEND_COLOR + 3])
     return True

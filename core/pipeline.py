@@ -87,7 +87,9 @@ def clear(fb, color, rect, *, rgba=None, color_write=15, depth=None, stencil=Non
     if depth is not None and f.depth_bits:
         d = min(max(float(depth), 0.0), 1.0)
         mask |= f.depth_mask
-        value |= int(d * f.depth_max) << f.depth_shift  # truncation, as the kernels
+        # Nearest representable value (spec 2.11.1), as Mesa's full-surface clear; fragments
+        # instead follow llvmpipe's float32 conversion (fragment.quantise_depth).
+        value |= int(np.rint(d * f.depth_max)) << f.depth_shift
     if stencil is not None and f.stencil_bits:
         smask = (int(stencil_write_mask) & f.stencil_max) << f.stencil_shift
         mask |= smask

@@ -21,7 +21,8 @@ from numba import njit, prange
 from . import codes as C
 from . import state as S
 from .clip import MAX_CLIP_VERTS, clip_polygon, guard_band, outcode, to_window
-from .fragment import quantise_depth, shade_fragment
+from .fragment import (clamp01, color_update, compare, compare_bits, quantise_depth, stencil_face_state,
+                       stencil_tables)
 
 # tri_i columns
 T_X0, T_Y0, T_X1, T_Y1, T_X2, T_Y2, T_BACK = range(7)
@@ -207,7 +208,12 @@ def _span_limits(A, K, t, AS, lo, hi):
 
 @njit(cache=True)
 def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, row0, row1):
-    """Rasterize records [0, count) into rows [row0, row1) of the raster rectangle."""
+    """Rasterize records [0, count) into rows [row0, row1) of the raster rectangle.
+
+    The per-fragment steps of fragment.shade_fragment, with every piece of state read once
+    into locals: stores to the buffers could otherwise alias the state vectors and force
+    a reload per pixel.
+    """
     sub = ist[S.I_SUBPIXEL_BITS]
     one_i = np.int64(1) << sub
     cen_i = np.int64(np.rint(fst[S.F_PIXEL_CENTER] * one_i))
@@ -215,14 +221,41 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, row0, row1):
     rx1 = ist[S.I_RECT_X1]
     row0 = max(row0, ist[S.I_RECT_Y0])
     row1 = min(row1, ist[S.I_RECT_Y1])
+    sbits = ist[S.I_STENCIL_BITS]
     dbits = ist[S.I_DEPTH_BITS]
-    dmax = float((np.int64(1) << dbits) - 1) if dbits > 0 else 0.0
-    zlo = min(fst[S.F_DEPTH_NEAR], fst[S.F_DEPTH_FAR])
-    zhi = max(fst[S.F_DEPTH_NEAR], fst[S.F_DEPTH_FAR])
-    zlo = max(zlo, 0.0)
-    zhi = min(zhi, 1.0)
-    need_depth = ist[S.I_DEPTH_TEST] != 0 and dbits > 0
-    need_color = ist[S.I_COLOR_WRITE] != 0 or ist[S.I_ALPHA_TEST] != 0
+    smax = (np.int64(1) << sbits) - 1
+    sshift = ist[S.I_STENCIL_SHIFT]
+    dmax_i = (np.int64(1) << dbits) - 1
+    dshift = ist[S.I_DEPTH_SHIFT]
+    dmax = float(dmax_i)
+    zlo = max(min(fst[S.F_DEPTH_NEAR], fst[S.F_DEPTH_FAR]), 0.0)
+    zhi = min(max(fst[S.F_DEPTH_NEAR], fst[S.F_DEPTH_FAR]), 1.0)
+    stencil_on = ist[S.I_STENCIL_TEST] != 0 and sbits > 0
+    depth_on = ist[S.I_DEPTH_TEST] != 0 and dbits > 0
+    ds_on = stencil_on or depth_on
+    dfunc = ist[S.I_DEPTH_FUNC]
+    dwrite = ist[S.I_DEPTH_WRITE] != 0
+    alpha_test = ist[S.I_ALPHA_TEST] != 0
+    alpha_func = ist[S.I_ALPHA_FUNC]
+    alpha_ref = fst[S.F_ALPHA_REF]
+    cmask = ist[S.I_COLOR_WRITE]
+    blend = ist[S.I_BLEND] != 0
+    srgb = ist[S.I_BLEND_SRC_RGB]
+    drgb = ist[S.I_BLEND_DST_RGB]
+    sal = ist[S.I_BLEND_SRC_A]
+    dal = ist[S.I_BLEND_DST_A]
+    cr = fst[S.F_BLEND_COLOR]
+    cg = fst[S.F_BLEND_COLOR + 1]
+    cb = fst[S.F_BLEND_COLOR + 2]
+    ca = fst[S.F_BLEND_COLOR + 3]
+    need_color = cmask != 0 or alpha_test
+    # Fast twin of fragment.depth_stencil_update: branch-free compares and op tables.
+    stables = stencil_tables(ist)
+    fronts = stencil_face_state(ist, False)
+    backs = stencil_face_state(ist, True)
+    dfunc_eff = dfunc if depth_on else C.ALWAYS
+    dwrite_eff = np.int64(1 if (dwrite and depth_on) else 0)
+    keep_bits = ~((smax << sshift) | (dmax_i << dshift))
     attr = np.zeros(max(k, 4))
     for t in range(count):
         X0 = tri_i[t, T_X0]
@@ -231,7 +264,11 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, row0, row1):
         Y1 = tri_i[t, T_Y1]
         X2 = tri_i[t, T_X2]
         Y2 = tri_i[t, T_Y2]
-        back = tri_i[t, T_BACK] != 0
+        face = 1 if tri_i[t, T_BACK] != 0 else 0
+        sfunc, ref, vmask = (backs[0], backs[1], backs[2]) if face else (fronts[0], fronts[1], fronts[2])
+        if not stencil_on:
+            sfunc = C.ALWAYS
+        refm = ref & vmask
         ymin = min(Y0, min(Y1, Y2))
         ymax = max(Y0, max(Y1, Y2))
         jlo = max(row0, -((cen_i - ymin) // one_i))
@@ -258,6 +295,9 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, row0, row1):
         pz0 = tri_f[t, 0]
         pzx = tri_f[t, 1]
         pzy = tri_f[t, 2]
+        pw0 = tri_f[t, 3]
+        pwx = tri_f[t, 4]
+        pwy = tri_f[t, 5]
         for j in range(jlo, jhi + 1):
             py = j * one_i + cen_i
             K0 = A0 * (cen_i - X0) + B0 * (py - Y0)
@@ -266,22 +306,38 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, row0, row1):
             lo, hi = _span_limits(A0, K0, t0, A0 * one_i, ilo0, ihi0)
             lo, hi = _span_limits(A1, K1, t1, A1 * one_i, lo, hi)
             lo, hi = _span_limits(A2, K2, t2, A2 * one_i, lo, hi)
+            zrow = pz0 + pzy * j
+            wrow = pw0 + pwy * j
             for i in range(lo, hi + 1):
-                zq = 0
-                if need_depth:
-                    z = pz0 + pzx * i + pzy * j
-                    if z < zlo:
-                        z = zlo
-                    elif z > zhi:
-                        z = zhi
-                    zq = quantise_depth(z, dmax)
                 if need_color:
-                    base = 3
-                    w_ = 1.0 / (tri_f[t, base] + tri_f[t, base + 1] * i + tri_f[t, base + 2] * j)
+                    w_ = 1.0 / (wrow + pwx * i)
                     for a in range(k):
                         b3 = 6 + 3 * a
                         attr[a] = (tri_f[t, b3] + tri_f[t, b3 + 1] * i + tri_f[t, b3 + 2] * j) * w_
-                shade_fragment(i, j, zq, attr[0], attr[1], attr[2], attr[3], back, ist, fst, color, ds)
+                    # Alpha test: fragment alpha FUNC reference.
+                    if alpha_test and not compare(alpha_func, clamp01(attr[3]), alpha_ref):
+                        continue
+                if ds_on:
+                    zq = np.int64(0)
+                    if depth_on:
+                        z = zrow + pzx * i
+                        z = min(max(z, zlo), zhi)
+                        zq = quantise_depth(z, dmax)
+                    word = np.int64(ds[j, i])
+                    s = (word >> sshift) & smax
+                    d = (word >> dshift) & dmax_i
+                    # Stencil test, then depth test; the outcome picks the op's table row.
+                    spass = compare_bits(sfunc, refm, s & vmask)
+                    zp = compare_bits(dfunc_eff, zq, d)
+                    ns = stables[face, spass * (1 + zp), s]
+                    alive = spass & zp
+                    nd = d + (zq - d) * (alive & dwrite_eff)
+                    ds[j, i] = (word & keep_bits) | (ns << sshift) | (nd << dshift)
+                    if alive == 0:
+                        continue
+                if cmask != 0:
+                    color_update(color, j, i, attr[0], attr[1], attr[2], attr[3], cmask, blend,
+                                 srgb, drgb, sal, dal, cr, cg, cb, ca)
 
 
 @njit(cache=True)

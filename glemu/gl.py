@@ -38,7 +38,8 @@ def glDisable(st, cap):
 def glStencilFunc(st, func, ref, mask):
     check_enum(func, COMPARE)
     st.stencil_func = func
-    st.stencil_ref = int(ref)
+    # ref is a GLint: 0xFFFFFFFF arrives as -1 (and then clamps to 0 at use), as through ctypes.
+    st.stencil_ref = (int(ref) + 2 ** 31) % 2 ** 32 - 2 ** 31
     st.stencil_value_mask = int(mask) & 0xFFFFFFFF
 
 
@@ -105,6 +106,8 @@ def glAlphaFunc(st, func, ref):
 def glBlendFunc(st, sfactor, dfactor):
     check_enum(sfactor, BLEND_FACTORS)
     check_enum(dfactor, BLEND_FACTORS)
+    if dfactor == E.GL_SRC_ALPHA_SATURATE:
+        raise Fail(E.GL_INVALID_ENUM)
     st.blend_src, st.blend_dst = sfactor, dfactor
 
 

@@ -1404,8 +1404,10 @@ def _run_loop(st):
 def _ready_for_event(st):
     """Scripted events come between frames: after the first frame, then after each frame
     the previous event led to (or at once, when it led to no redisplay)."""
-    frames = len(st.run.frames)
-    return frames > st.event_mark or (frames > 0 and not st.work_list and not st.system_events)
+    if len(st.run.frames) > st.event_mark:
+        return True
+    shown_once = any(w is not None and w.frames for w in st.windows)
+    return shown_once and not st.work_list and not st.system_events
 
 
 def _call(win, func, *args):

@@ -15,7 +15,7 @@ VENDOR = b"stencilemu"
 RENDERER = b"glemu software rasterizer"
 VERSION = b"1.1 glemu 0.1"
 # Only what is really implemented.
-EXTENSIONS = b"GL_EXT_stencil_wrap GL_EXT_blend_color"
+EXTENSIONS = b"GL_EXT_stencil_wrap GL_EXT_blend_color GL_NV_blend_square"
 
 
 def _fb(st):

@@ -7,6 +7,7 @@ import pytest
 
 import glemu
 from glemu import context as _context
+from contexts import make_ctx  # noqa: F401  (re-exported for tests that import it from here)
 
 
 @pytest.fixture
@@ -18,10 +19,3 @@ def ctx():
     yield c
     _context.make_current(None)
     glemu.set_raise_errors(True)
-
-
-def make_ctx(width=64, height=48, **kwargs):
-    """A current glemu context with the given planes (keyword arguments of create_context)."""
-    c = _context.create_context(width, height, **kwargs)
-    _context.make_current(c)
-    return c

@@ -13,15 +13,20 @@ os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")
 
 
 def mesa_available():
+    # PyOpenGL's function objects are falsy, so only creating a context tells.
     try:
-        from OpenGL import osmesa  # noqa: F401
-        from OpenGL import GL
-        return bool(osmesa.OSMesaCreateContextExt) and GL is not None
+        from OpenGL import GL, osmesa
+        ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 0, 0, 0, None)
+        if not ctx:
+            return False
+        osmesa.OSMesaDestroyContext(ctx)
+        return GL is not None
     except Exception:
         return False
 
 
-requires_mesa = pytest.mark.skipif(not mesa_available(),
+_MESA = mesa_available()
+requires_mesa = pytest.mark.skipif(not _MESA,
                                    reason="Mesa OSMesa (libosmesa6) and PyOpenGL are needed for reference runs")
 
 
