@@ -162,11 +162,13 @@ def depth_stencil_update(word, zq, stencil_on, depth_on, sfunc, ref, vmask, sfai
 @njit(cache=True)
 def color_update(color, j, i, r, g, b, a, cmask, blend, srgb, drgb, sal, dal, cr, cg, cb, ca):
     """Blending and the colour write mask for one fragment that passed every test."""
-    r = clamp01(r)
-    g = clamp01(g)
-    b = clamp01(b)
-    a = clamp01(a)
     if blend:
+        # The fragment colour is first converted to the framebuffer's 8-bit precision
+        # (GL 1.5 2.14.9), then blended; llvmpipe agrees within one step this way.
+        r = to_unorm8(r) / 255.0
+        g = to_unorm8(g) / 255.0
+        b = to_unorm8(b) / 255.0
+        a = to_unorm8(a) / 255.0
         dr = color[j, i, 0] / 255.0
         dg = color[j, i, 1] / 255.0
         db = color[j, i, 2] / 255.0

@@ -8,7 +8,7 @@ is centred on the pixel containing the point, for even sizes on the nearest pixe
 A point whose position lies outside the view volume is discarded whole.
 
 Lines (spec 3.4): the major axis is the one with the larger extent; one fragment per
-major-axis pixel whose centre lies in the half-open range [start, end) of the segment, so
+major-axis pixel whose diamond the segment exits (judged along the major axis), so
 consecutive segments of a strip share their joint exactly once; the fragment's minor
 coordinate is the pixel centre nearest the line, widened to `width` pixels along the
 minor axis for wide lines. Attributes are interpolated perspective-correctly along it.
@@ -45,14 +45,16 @@ def draw_points(clip, attrs, idx, ist, fst, color, ds):
     units = fst[S.F_OFFSET_UNITS] if ist[S.I_OFFSET_POINT] else 0.0
     dbits = ist[S.I_DEPTH_BITS]
     r_unit = 1.0 / ((1 << dbits) - 1) if dbits > 0 else 0.0
+    one = float(1 << ist[S.I_SUBPIXEL_BITS])
     col = np.zeros(max(k, 4))
     for p in range(idx.shape[0]):
         v = clip[idx[p]]
         if outcode(v, 1.0, 1.0, zmin) != 0:
             continue
         xw, yw, zw, iw = to_window(v, fst)
-        u = xw - cen
-        w = yw - cen
+        # Snapped to the subpixel grid like triangle vertices, so 24.99999 counts as 25.
+        u = np.rint(xw * one) / one - cen
+        w = np.rint(yw * one) / one - cen
         if size % 2 == 1:
             i0 = int(math.floor(u + 0.5)) - (size - 1) // 2
             j0 = int(math.floor(w + 0.5)) - (size - 1) // 2
@@ -65,6 +67,36 @@ def draw_points(clip, attrs, idx, ist, fst, color, ds):
         for j in range(max(j0, ry0), min(j0 + size, ry1)):
             for i in range(max(i0, rx0), min(i0 + size, rx1)):
                 shade_fragment(i, j, zq, col[0], col[1], col[2], col[3], False, ist, fst, color, ds)
+
+
+@njit(cache=True)
+def _diamond_exit(delta, slope):
+    """How far along the travel direction, from the diamond's centre, a line leaves it.
+
+    The line passes the centre's major coordinate at minor offset delta and moves `slope`
+    in the minor axis per unit of travel (|slope| <= 1). Returns -1 when the line misses
+    the (open) diamond |t| + |delta + slope t| < 1/2.
+    """
+    h = 0.5
+    if abs(delta) == 0.5:
+        # The line runs through the corner two diamonds share: it exits the one on the
+        # high side (a hair-larger diamond), as llvmpipe picks, keeping the spec's one
+        # pixel per column.
+        if delta > 0.0:
+            return -1.0
+        h = 0.5 + 1e-9
+    elif not abs(delta) < 0.5:
+        return -1.0
+    best = -1.0
+    if 1.0 + slope > 0.0:
+        t = (h - delta) / (1.0 + slope)
+        if t >= 0.0 and delta + slope * t >= 0.0:
+            best = max(best, t)
+    if 1.0 - slope > 0.0:
+        t = (h + delta) / (1.0 - slope)
+        if t >= 0.0 and delta + slope * t <= 0.0:
+            best = max(best, t)
+    return best
 
 
 @njit(cache=True)
@@ -130,13 +162,18 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds):
             start, end, d = va_, vb_, dv
         if d == 0.0:
             continue
-        # Major-axis pixels with centre in [start, end) (or (end, start] going backwards).
+        sdir = 1.0 if d > 0 else -1.0
+        # Candidate major-axis pixels: those whose diamond's far corner the segment reaches.
         if d > 0:
-            m0 = int(math.ceil(start))
-            m1 = int(math.ceil(end)) - 1
+            m0 = int(math.floor(start - 0.5)) + 1
+            m1 = int(math.floor(end - 0.5))
         else:
-            m0 = int(math.floor(end)) + 1
-            m1 = int(math.floor(start))
+            m0 = int(math.ceil(end + 0.5))
+            m1 = int(math.ceil(start + 0.5)) - 1
+        if width == 1:
+            m0 -= 1
+            m1 += 1
+        slope = (dv / du if x_major else du / dv) * sdir  # minor change per unit of travel
         if flat:
             for a in range(k):
                 col[a] = attrs[prov[s], a]
@@ -147,6 +184,17 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds):
             else:
                 minor = ua + t * du
             n0 = int(math.ceil(minor - width * 0.5))
+            if width == 1:
+                if minor - n0 == 0.5:
+                    n0 += 1  # exactly between two centres: the high one (see _diamond_exit)
+                # Diamond exit (spec 3.4.1): drawn when the segment leaves the diamond
+                # |du| + |dv| < 1/2 of pixel (m, n0), n0 the row nearest the line at m.
+                t_exit = _diamond_exit(minor - n0, slope)
+                if t_exit < 0.0:
+                    continue
+                p_exit = m + sdir * t_exit
+                if not ((p_exit - start) * sdir > 0.0 and (end - p_exit) * sdir >= 0.0):
+                    continue
             z = za + t * (zb - za)
             zq = _quantise_depth(z, ist, fst)
             if not flat:

@@ -256,11 +256,16 @@ def test_lines_within_spec_allowances(width):
 
 
 def test_lines_width1_scene():
-    """Many width-1 lines with colours, overlapping: bit for bit with llvmpipe."""
+    """Many width-1 lines with colours, overlapping: bit for bit with llvmpipe.
+
+    A square window: with glOrtho(0, 64, 0, 64) llvmpipe's float32 transform returns the
+    window coordinates written here exactly. In 64x48, y = 38.5 comes back a few ulp off,
+    which moves end points lying exactly on pixel centres in or out of their diamonds:
+    a float32 artefact the spec does not ask us to copy."""
     segs = random_segments(np.random.default_rng(11), 18, 3.0, 45.0)
 
     def scene(gl):
-        setup_counting(gl)
+        setup_counting(gl, 64, 64)
         gl.glBegin(gl.GL_LINES)
         for k, (p0, p1) in enumerate(segs):
             colour(gl, k)
@@ -268,7 +273,7 @@ def test_lines_width1_scene():
             gl.glVertex2f(*p1)
         gl.glEnd()
 
-    compare(scene, color_levels=10, stencil_levels=3)
+    compare(scene, color_levels=10, stencil_levels=3, width=64, height=64)
 
 
 STRIP = [(3.5, 4.5), (20.5, 9.5), (33.2, 12.7), (47.5, 20.5), (60.1, 22.3), (50.5, 40.5),
