@@ -21,8 +21,8 @@ from numba import njit, prange
 from . import codes as C
 from . import state as S
 from .clip import MAX_CLIP_VERTS, clip_polygon, guard_band, outcode, to_window
-from .fragment import (clamp01, color_update, compare, compare_bits, quantise_depth, stencil_face_state,
-                       stencil_tables)
+from .fragment import color_update, quantise_depth, shade_fragment
+from .span import depth_stencil_span, face_params
 
 # tri_i columns
 T_X0, T_Y0, T_X1, T_Y1, T_X2, T_Y2, T_BACK = range(7)
@@ -210,9 +210,11 @@ def _span_limits(A, K, t, AS, lo, hi):
 def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, row0, row1):
     """Rasterize records [0, count) into rows [row0, row1) of the raster rectangle.
 
-    The per-fragment steps of fragment.shade_fragment, with every piece of state read once
-    into locals: stores to the buffers could otherwise alias the state vectors and force
-    a reload per pixel.
+    Per span: depth and stencil for the whole span first (span.depth_stencil_span, which
+    vectorises), then colour for the surviving pixels. The alpha test comes before the
+    stencil test, so with it on each fragment goes through fragment.shade_fragment's
+    steps one at a time instead. State is read once into locals: stores to the buffers
+    could otherwise alias the state vectors and force reloads per pixel.
     """
     sub = ist[S.I_SUBPIXEL_BITS]
     one_i = np.int64(1) << sub
@@ -223,21 +225,16 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, row0, row1):
     row1 = min(row1, ist[S.I_RECT_Y1])
     sbits = ist[S.I_STENCIL_BITS]
     dbits = ist[S.I_DEPTH_BITS]
-    smax = (np.int64(1) << sbits) - 1
-    sshift = ist[S.I_STENCIL_SHIFT]
     dmax_i = (np.int64(1) << dbits) - 1
-    dshift = ist[S.I_DEPTH_SHIFT]
     dmax = float(dmax_i)
     zlo = max(min(fst[S.F_DEPTH_NEAR], fst[S.F_DEPTH_FAR]), 0.0)
     zhi = min(max(fst[S.F_DEPTH_NEAR], fst[S.F_DEPTH_FAR]), 1.0)
     stencil_on = ist[S.I_STENCIL_TEST] != 0 and sbits > 0
     depth_on = ist[S.I_DEPTH_TEST] != 0 and dbits > 0
     ds_on = stencil_on or depth_on
-    dfunc = ist[S.I_DEPTH_FUNC]
-    dwrite = ist[S.I_DEPTH_WRITE] != 0
+    dfunc = ist[S.I_DEPTH_FUNC] if depth_on else C.ALWAYS
+    dwrite = depth_on and ist[S.I_DEPTH_WRITE] != 0
     alpha_test = ist[S.I_ALPHA_TEST] != 0
-    alpha_func = ist[S.I_ALPHA_FUNC]
-    alpha_ref = fst[S.F_ALPHA_REF]
     cmask = ist[S.I_COLOR_WRITE]
     blend = ist[S.I_BLEND] != 0
     srgb = ist[S.I_BLEND_SRC_RGB]
@@ -248,14 +245,10 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, row0, row1):
     cg = fst[S.F_BLEND_COLOR + 1]
     cb = fst[S.F_BLEND_COLOR + 2]
     ca = fst[S.F_BLEND_COLOR + 3]
-    need_color = cmask != 0 or alpha_test
-    # Fast twin of fragment.depth_stencil_update: branch-free compares and op tables.
-    stables = stencil_tables(ist)
-    fronts = stencil_face_state(ist, False)
-    backs = stencil_face_state(ist, True)
-    dfunc_eff = dfunc if depth_on else C.ALWAYS
-    dwrite_eff = np.int64(1 if (dwrite and depth_on) else 0)
-    keep_bits = ~((smax << sshift) | (dmax_i << dshift))
+    front = face_params(ist, False)
+    back = face_params(ist, True)
+    alive = np.zeros(max(rx1 - rx0, 1), np.int64)
+    no_alive = np.zeros(0, np.int64)
     attr = np.zeros(max(k, 4))
     for t in range(count):
         X0 = tri_i[t, T_X0]
@@ -264,11 +257,8 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, row0, row1):
         Y1 = tri_i[t, T_Y1]
         X2 = tri_i[t, T_X2]
         Y2 = tri_i[t, T_Y2]
-        face = 1 if tri_i[t, T_BACK] != 0 else 0
-        sfunc, ref, vmask = (backs[0], backs[1], backs[2]) if face else (fronts[0], fronts[1], fronts[2])
-        if not stencil_on:
-            sfunc = C.ALWAYS
-        refm = ref & vmask
+        is_back = tri_i[t, T_BACK] != 0
+        fp = back if is_back else front
         ymin = min(Y0, min(Y1, Y2))
         ymax = max(Y0, max(Y1, Y2))
         jlo = max(row0, -((cen_i - ymin) // one_i))
@@ -306,38 +296,34 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, row0, row1):
             lo, hi = _span_limits(A0, K0, t0, A0 * one_i, ilo0, ihi0)
             lo, hi = _span_limits(A1, K1, t1, A1 * one_i, lo, hi)
             lo, hi = _span_limits(A2, K2, t2, A2 * one_i, lo, hi)
+            if lo > hi:
+                continue
             zrow = pz0 + pzy * j
             wrow = pw0 + pwy * j
-            for i in range(lo, hi + 1):
-                if need_color:
+            if alpha_test:
+                for i in range(lo, hi + 1):
                     w_ = 1.0 / (wrow + pwx * i)
                     for a in range(k):
                         b3 = 6 + 3 * a
                         attr[a] = (tri_f[t, b3] + tri_f[t, b3 + 1] * i + tri_f[t, b3 + 2] * j) * w_
-                    # Alpha test: fragment alpha FUNC reference.
-                    if alpha_test and not compare(alpha_func, clamp01(attr[3]), alpha_ref):
-                        continue
-                if ds_on:
-                    zq = np.int64(0)
-                    if depth_on:
-                        z = zrow + pzx * i
-                        z = min(max(z, zlo), zhi)
-                        zq = quantise_depth(z, dmax)
-                    word = np.int64(ds[j, i])
-                    s = (word >> sshift) & smax
-                    d = (word >> dshift) & dmax_i
-                    # Stencil test, then depth test; the outcome picks the op's table row.
-                    spass = compare_bits(sfunc, refm, s & vmask)
-                    zp = compare_bits(dfunc_eff, zq, d)
-                    ns = stables[face, spass * (1 + zp), s]
-                    alive = spass & zp
-                    nd = d + (zq - d) * (alive & dwrite_eff)
-                    ds[j, i] = (word & keep_bits) | (ns << sshift) | (nd << dshift)
-                    if alive == 0:
-                        continue
-                if cmask != 0:
-                    color_update(color, j, i, attr[0], attr[1], attr[2], attr[3], cmask, blend,
-                                 srgb, drgb, sal, dal, cr, cg, cb, ca)
+                    z = min(max(zrow + pzx * i, zlo), zhi)
+                    shade_fragment(i, j, quantise_depth(z, dmax), attr[0], attr[1], attr[2], attr[3],
+                                   is_back, ist, fst, color, ds)
+                continue
+            if ds_on:
+                depth_stencil_span(ds[j], lo, hi, zrow, pzx, zlo, zhi, fp, dfunc, dwrite, ist,
+                                   alive if cmask != 0 else no_alive)
+            if cmask == 0:
+                continue
+            for i in range(lo, hi + 1):
+                if ds_on and alive[i - lo] == 0:
+                    continue
+                w_ = 1.0 / (wrow + pwx * i)
+                for a in range(k):
+                    b3 = 6 + 3 * a
+                    attr[a] = (tri_f[t, b3] + tri_f[t, b3 + 1] * i + tri_f[t, b3 + 2] * j) * w_
+                color_update(color, j, i, attr[0], attr[1], attr[2], attr[3], cmask, blend,
+                             srgb, drgb, sal, dal, cr, cg, cb, ca)
 
 
 @njit(cache=True)

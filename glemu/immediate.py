@@ -92,7 +92,9 @@ def glEnd(st):
         return
     v = np.array(verts, np.float64)
     mvp = st.matrix(E.GL_PROJECTION) @ st.matrix(E.GL_MODELVIEW)
-    clip = v @ mvp.T
+    # Four broadcast multiply-adds, not v @ mvp.T: BLAS would start threads that keep
+    # spinning after the call and compete with the raster threads on a small machine.
+    clip = v[:, 0:1] * mvp[:, 0] + v[:, 1:2] * mvp[:, 1] + v[:, 2:3] * mvp[:, 2] + v[:, 3:4] * mvp[:, 3]
     # Colours are clamped per vertex, before rasterization (GL 1.x colour clamping).
     attrs = np.clip(np.array(colors, np.float64), 0.0, 1.0)
     st.submit(kind, clip, attrs, idx, prov)
