@@ -204,35 +204,6 @@ def stencil_face_state(ist, back):
             (ist[S.I_STENCIL_WRITE_MASK + face] & smax) << ist[S.I_STENCIL_SHIFT])
 
 
-@njit(cache=True, inline='always')
-def compare_bits(func, a, b):
-    """`a FUNC b` without branches: core's codes are bit sets of LESS=1, EQUAL=2, GREATER=4."""
-    return (func >> ((a >= b) + (a > b))) & 1
-
-
-@njit(cache=True)
-def stencil_tables(ist):
-    """Per face and outcome (0 sfail, 1 zfail, 2 zpass), the stored stencil value each
-    stored value becomes, the op and the write mask already applied.
-
-    Shape (2, 3, 2^bits). With the stencil test off every entry keeps its value. This
-    is the fast twin of stencil_op + masked, used for planes of at most 8 stencil bits.
-    """
-    sbits = ist[S.I_STENCIL_BITS]
-    smax = (1 << sbits) - 1
-    on = ist[S.I_STENCIL_TEST] != 0 and sbits > 0
-    table = np.empty((2, 3, smax + 1), np.int64)
-    for f in range(2):
-        face = S.STENCIL_BACK if f else 0
-        ref = ist[S.I_STENCIL_REF + face]
-        wm = ist[S.I_STENCIL_WRITE_MASK + face] & smax
-        for outcome in range(3):
-            op = ist[S.I_STENCIL_SFAIL + face + outcome]
-            for s in range(smax + 1):
-                table[f, outcome, s] = masked(s, stencil_op(op, s, ref, smax), wm) if on else s
-    return table
-
-
 @njit(cache=True)
 def shade_fragment(i, j, zq, r, g, b, a, back, ist, fst, color, ds):
     """One fragment through every per-fragment operation, state read from the vectors.

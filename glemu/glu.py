@@ -4,7 +4,6 @@ import math
 import numpy as np
 
 from . import enums as E
-from .errors import ERROR_NAMES
 from .matrices import glMultMatrixd, glOrtho, glTranslated
 
 GLU_FALSE = 0
@@ -50,8 +49,11 @@ def gluOrtho2D(left, right, bottom, top):
     glOrtho(left, right, bottom, top, -1.0, 1.0)
 
 
-_GLU_ERRORS = {0: b"no error", **{k: v.lower().replace("gl_", "").replace("_", " ").encode()
-                                  for k, v in ERROR_NAMES.items()}}
+# The strings libGLU returns.
+_GLU_ERRORS = {E.GL_NO_ERROR: b"no error", E.GL_INVALID_ENUM: b"invalid enumerant",
+               E.GL_INVALID_VALUE: b"invalid value", E.GL_INVALID_OPERATION: b"invalid operation",
+               E.GL_STACK_OVERFLOW: b"stack overflow", E.GL_STACK_UNDERFLOW: b"stack underflow",
+               E.GL_OUT_OF_MEMORY: b"out of memory"}
 
 
 def gluErrorString(code):
