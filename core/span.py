@@ -71,6 +71,25 @@ def face_params(ist, back):
             op_params(ist[S.I_STENCIL_ZPASS + face], ref, smax))
 
 
+@njit(cache=True, inline='always')
+def _pixel(word, zq, sshift, smax, dshift, dmax_i, keep_bits, sfunc, refm, vmask, wm,
+           psf, pzf, pzp, dfunc, dwe):
+    """One pixel of the span: (new word, 1 if the fragment survives)."""
+    s = (word >> sshift) & smax
+    d = (word >> dshift) & dmax_i
+    spass = cmp_bits(sfunc, refm, s & vmask)
+    zp = cmp_bits(dfunc, zq, d)
+    v_sf = apply_op(s, psf, smax)
+    v_zf = apply_op(s, pzf, smax)
+    v_zp = apply_op(s, pzp, smax)
+    v = v_zp if zp else v_zf
+    v = v if spass else v_sf
+    ns = (s & ~wm) | (v & wm)
+    ok = spass & zp
+    nd = zq if (ok & dwe) else d
+    return (word & keep_bits) | (ns << sshift) | (nd << dshift), ok
+
+
 @njit(cache=True)
 def depth_stencil_span(row, lo, hi, zrow, pzx, zlo, zhi, fp, dfunc, dwrite, ist, alive):
     """Stencil test, depth test and the chosen stencil op for pixels lo..hi of one row.
@@ -78,6 +97,13 @@ def depth_stencil_span(row, lo, hi, zrow, pzx, zlo, zhi, fp, dfunc, dwrite, ist,
     row: the plane's row (any unsigned dtype); zrow + pzx * i the depth at pixel i; fp from
     face_params; dfunc ALWAYS and dwrite 0 when depth testing is off. alive[i - lo] gets 1
     where the fragment survives (an array of at least hi - lo + 1 entries, or empty).
+
+    Depth is zrow + pzx * i exactly as on the per-fragment path, so the same polygon gets
+    the same depths whatever state is on (invariance, spec appendix A).
+
+    Written for LLVM's vectoriser: the loops index a slice from 0 (a possibly negative
+    index would add Numba's wraparound select to every access) and recording `alive` is a
+    loop of its own (a conditional store inside the loop also stops it).
     """
     sshift = ist[S.I_STENCIL_SHIFT]
     smax = (np.int64(1) << ist[S.I_STENCIL_BITS]) - 1
@@ -87,23 +113,14 @@ def depth_stencil_span(row, lo, hi, zrow, pzx, zlo, zhi, fp, dfunc, dwrite, ist,
     keep_bits = ~((smax << sshift) | (dmax_i << dshift))
     sfunc, refm, vmask, wm, psf, pzf, pzp = fp
     dwe = np.int64(dwrite)
-    record = alive.shape[0] > 0
-    for i in range(lo, hi + 1):
-        z = min(max(zrow + pzx * i, zlo), zhi)
-        zq = quantise_depth(z, dmax)
-        word = np.int64(row[i])
-        s = (word >> sshift) & smax
-        d = (word >> dshift) & dmax_i
-        spass = cmp_bits(sfunc, refm, s & vmask)
-        zp = cmp_bits(dfunc, zq, d)
-        v_sf = apply_op(s, psf, smax)
-        v_zf = apply_op(s, pzf, smax)
-        v_zp = apply_op(s, pzp, smax)
-        v = v_zp if zp else v_zf
-        v = v if spass else v_sf
-        ns = (s & ~wm) | (v & wm)
-        ok = spass & zp
-        nd = zq if (ok & dwe) else d
-        row[i] = (word & keep_bits) | (ns << sshift) | (nd << dshift)
-        if record:
-            alive[i - lo] = ok
+    seg = row[lo:hi + 1]
+    if alive.shape[0] > 0:
+        for k in range(seg.shape[0]):
+            zq = quantise_depth(min(max(zrow + pzx * (lo + k), zlo), zhi), dmax)
+            seg[k], alive[k] = _pixel(np.int64(seg[k]), zq, sshift, smax, dshift, dmax_i, keep_bits,
+                                      sfunc, refm, vmask, wm, psf, pzf, pzp, dfunc, dwe)
+    else:
+        for k in range(seg.shape[0]):
+            zq = quantise_depth(min(max(zrow + pzx * (lo + k), zlo), zhi), dmax)
+            seg[k], _ = _pixel(np.int64(seg[k]), zq, sshift, smax, dshift, dmax_i, keep_bits,
+                               sfunc, refm, vmask, wm, psf, pzf, pzp, dfunc, dwe)
