@@ -4,6 +4,8 @@ Vertices are collected in Python lists (one append per call: the C API is per ve
 too) and become one numpy batch at glEnd, where they are transformed and decomposed into
 core's primitives with the spec's provoking vertices (GL 1.5 table 2.6).
 """
+import functools
+
 import numpy as np
 
 from . import context
@@ -14,8 +16,19 @@ _PRIMITIVES = (E.GL_POINTS, E.GL_LINES, E.GL_LINE_LOOP, E.GL_LINE_STRIP, E.GL_TR
                E.GL_TRIANGLE_STRIP, E.GL_TRIANGLE_FAN, E.GL_QUADS, E.GL_QUAD_STRIP, E.GL_POLYGON)
 
 
+@functools.lru_cache(maxsize=512)
 def decompose(mode, n):
-    """(kind, indices, provoking) for n vertices of a GL primitive; indices int32."""
+    """(kind, indices, provoking) for n vertices of a GL primitive; indices int32.
+
+    Cached: classic programs repeat the same small primitives (a quad, a strip of 10), and
+    building the index arrays costs more than drawing them. The arrays are read-only."""
+    kind, idx, prov = _decompose(mode, n)
+    idx.flags.writeable = False
+    prov.flags.writeable = False
+    return kind, idx, prov
+
+
+def _decompose(mode, n):
     ar = np.arange
     if mode == E.GL_POINTS:
         idx = ar(n, dtype=np.int32)
@@ -90,14 +103,7 @@ def glEnd(st):
     kind, idx, prov = decompose(mode, n)
     if len(idx) == 0:
         return
-    v = np.array(verts, np.float64)
-    mvp = st.matrix(E.GL_PROJECTION) @ st.matrix(E.GL_MODELVIEW)
-    # Four broadcast multiply-adds, not v @ mvp.T: BLAS would start threads that keep
-    # spinning after the call and compete with the raster threads on a small machine.
-    clip = v[:, 0:1] * mvp[:, 0] + v[:, 1:2] * mvp[:, 1] + v[:, 2:3] * mvp[:, 2] + v[:, 3:4] * mvp[:, 3]
-    # Colours are clamped per vertex, before rasterization (GL 1.x colour clamping).
-    attrs = np.clip(np.array(colors, np.float64), 0.0, 1.0)
-    st.submit(kind, clip, attrs, idx, prov)
+    st.submit(kind, verts, colors, st.mvp(), idx, prov)
 
 
 def _emit(x, y, z, w):

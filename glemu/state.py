@@ -46,6 +46,8 @@ CAPABILITIES = (
 )
 
 MAX_VIEWPORT_DIM = 16384
+# A batch is drawn once this many vertices wait, so memory stays bounded between flushes.
+MAX_PENDING_VERTICES = 1 << 16
 MAX_STACK = {E.GL_MODELVIEW: 32, E.GL_PROJECTION: 32, E.GL_TEXTURE: 10}
 
 
@@ -105,6 +107,9 @@ class GLState:
         self._pending = []
         self._pending_kind = None
         self._pipeline = None
+        self._mvp_of = (None, None)
+        self._mvp = None
+        self._pending_vertices = 0
 
     # --- derived core state -------------------------------------------------------------
     def changed(self):
@@ -196,13 +201,29 @@ class GLState:
     def set_matrix(self, m):
         self.stacks[self.matrix_mode][-1] = m
 
+    def mvp(self):
+        """Projection times modelview, recomputed only when either matrix changed."""
+        p = self.stacks[E.GL_PROJECTION][-1]
+        m = self.stacks[E.GL_MODELVIEW][-1]
+        if self._mvp_of[0] is not p or self._mvp_of[1] is not m:
+            self._mvp_of = (p, m)
+            self._mvp = p @ m
+        return self._mvp
+
     # --- batches -------------------------------------------------------------------------
-    def submit(self, kind, clip, attrs, indices, provoking):
-        """Queue a primitive batch; consecutive batches of one kind are drawn together."""
+    def submit(self, kind, verts, colors, mvp, indices, provoking):
+        """Queue one glBegin/glEnd's vertices (Python lists) with the matrix they go through.
+
+        Consecutive primitives of one kind are drawn together at the next flush, which
+        turns all their vertices into arrays and transforms them at once: per primitive,
+        numpy's call overhead would cost more than drawing a small quad."""
         if self._pending_kind is not None and self._pending_kind != kind:
             self.flush()
         self._pending_kind = kind
-        self._pending.append((clip, attrs, indices, provoking))
+        self._pending.append((verts, colors, mvp, indices, provoking))
+        self._pending_vertices += len(verts)
+        if self._pending_vertices >= MAX_PENDING_VERTICES:
+            self.flush()
 
     def flush(self):
         if not self._pending:
@@ -211,14 +232,23 @@ class GLState:
         batches = self._pending
         self._pending = []
         self._pending_kind = None
+        self._pending_vertices = 0
+        v = np.array([p for b in batches for p in b[0]], np.float64)
+        # Colours are clamped per vertex, before rasterization (GL 1.x colour clamping).
+        attrs = np.clip(np.array([c for b in batches for c in b[1]], np.float64), 0.0, 1.0)
+        clip = np.empty_like(v)
+        offsets = np.cumsum([0] + [len(b[0]) for b in batches])
+        start = 0
+        for k in range(1, len(batches) + 1):
+            if k == len(batches) or batches[k][2] is not batches[start][2]:
+                a, b = offsets[start], offsets[k]
+                clip[a:b] = transform(v[a:b], batches[start][2])
+                start = k
         if len(batches) == 1:
-            clip, attrs, idx, prov = batches[0]
+            idx, prov = batches[0][3], batches[0][4]
         else:
-            offsets = np.cumsum([0] + [len(b[0]) for b in batches[:-1]])
-            clip = np.concatenate([b[0] for b in batches])
-            attrs = np.concatenate([b[1] for b in batches])
-            idx = np.concatenate([b[2] + o for b, o in zip(batches, offsets)])
-            prov = np.concatenate([b[3] + o for b, o in zip(batches, offsets)])
+            idx = np.concatenate([b[3] + o for b, o in zip(batches, offsets)])
+            prov = np.concatenate([b[4] + o for b, o in zip(batches, offsets)])
         fb = self.ctx.fb
         ps = self.pipeline_state()
         color = self.draw_color_buffer()
@@ -228,3 +258,11 @@ class GLState:
             pipeline.draw_lines_batch(fb, ps, color, clip, attrs, idx, prov)
         else:
             pipeline.draw_points_batch(fb, ps, color, clip, attrs, idx)
+
+
+def transform(v, m):
+    """Rows of v (n, 4) through the 4x4 matrix m (column vectors): v @ m.T.
+
+    Four broadcast multiply-adds rather than a matrix product: BLAS would start threads
+    that keep spinning after the call and compete with the raster threads."""
+    return v[:, 0:1] * m[:, 0] + v[:, 1:2] * m[:, 1] + v[:, 2:3] * m[:, 2] + v[:, 3:4] * m[:, 3]
