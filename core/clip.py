@@ -7,6 +7,9 @@ position) without changing what is drawn. G keeps window coordinates inside +-2^
 pixels, which bounds the fixed-point edge products below 2^62. z is clipped exactly
 (near and far planes), as the specification requires.
 
+Array copies are written as loops throughout core: Numba compiles slice assignment
+through its general broadcasting code, which cost seconds of cold start per function.
+
 Intersections are always computed from the inside vertex towards the outside one, so an
 edge shared by two primitives is cut at the bit-identical point in both (watertightness).
 """
@@ -25,6 +28,15 @@ def guard_band(fst):
     gx = GUARD_PIXELS / max(abs(fst[S.F_VP_W]) * 0.5, 1.0) - 1.0
     gy = GUARD_PIXELS / max(abs(fst[S.F_VP_H]) * 0.5, 1.0) - 1.0
     return max(gx, 1.0), max(gy, 1.0)
+
+
+@njit(cache=True)
+def load_vertex(dst, row, clip, attrs, idx):
+    """dst[row] = (clip position, attributes) of vertex idx."""
+    for c in range(4):
+        dst[row, c] = clip[idx, c]
+    for c in range(attrs.shape[1]):
+        dst[row, 4 + c] = attrs[idx, c]
 
 
 @njit(cache=True)
@@ -76,7 +88,8 @@ def clip_polygon(poly, nv, tmp, gx, gy, zmin, codes_or):
             if a_in:
                 if out >= MAX_CLIP_VERTS:
                     return 0
-                tmp[out, :] = poly[a, :]
+                for c in range(ncomp):
+                    tmp[out, c] = poly[a, c]
                 out += 1
             if a_in != b_in:
                 if out >= MAX_CLIP_VERTS:
@@ -91,7 +104,9 @@ def clip_polygon(poly, nv, tmp, gx, gy, zmin, codes_or):
                     tmp[out, c] = poly[ii, c] + t * (poly[oo, c] - poly[ii, c])
                 out += 1
         nv = out
-        poly[:nv, :] = tmp[:nv, :]
+        for v in range(nv):
+            for c in range(ncomp):
+                poly[v, c] = tmp[v, c]
     return nv
 
 

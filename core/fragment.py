@@ -64,15 +64,13 @@ def masked(old, new, mask):
 
 
 @njit(cache=True)
-def blend_factor(f, sr, sg, sb, sa, dr, dg, db, da, cr, cg, cb, ca, comp, is_alpha):
-    """One blend factor for colour component comp (0..3)."""
+def blend_factor(f, s, d, c, sa, da, ca, is_alpha):
+    """One blend factor for one colour component: s, d, c are that component of the
+    source, destination and constant colour; sa, da, ca their alphas."""
     if f == C.BF_ZERO:
         return 0.0
     if f == C.BF_ONE:
         return 1.0
-    s = (sr, sg, sb, sa)[comp]
-    d = (dr, dg, db, da)[comp]
-    c = (cr, cg, cb, ca)[comp]
     if f == C.BF_SRC_COLOR:
         return s
     if f == C.BF_ONE_MINUS_SRC_COLOR:
@@ -90,9 +88,7 @@ def blend_factor(f, sr, sg, sb, sa, dr, dg, db, da, cr, cg, cb, ca, comp, is_alp
     if f == C.BF_ONE_MINUS_DST_ALPHA:
         return 1.0 - da
     if f == C.BF_SRC_ALPHA_SATURATE:
-        if is_alpha:
-            return 1.0
-        return min(sa, 1.0 - da)
+        return 1.0 if is_alpha else min(sa, 1.0 - da)
     if f == C.BF_CONSTANT_COLOR:
         return c
     if f == C.BF_ONE_MINUS_CONSTANT_COLOR:
@@ -102,6 +98,13 @@ def blend_factor(f, sr, sg, sb, sa, dr, dg, db, da, cr, cg, cb, ca, comp, is_alp
     if f == C.BF_ONE_MINUS_CONSTANT_ALPHA:
         return 1.0 - ca
     return 0.0
+
+
+@njit(cache=True)
+def blend_component(s, d, c, sa, da, ca, sf, df, is_alpha):
+    """s * sfactor + d * dfactor for one component."""
+    return (s * blend_factor(sf, s, d, c, sa, da, ca, is_alpha)
+            + d * blend_factor(df, s, d, c, sa, da, ca, is_alpha))
 
 
 @njit(cache=True, inline='always')
@@ -173,14 +176,10 @@ def color_update(color, j, i, r, g, b, a, cmask, blend, srgb, drgb, sal, dal, cr
         dg = color[j, i, 1] / 255.0
         db = color[j, i, 2] / 255.0
         da = color[j, i, 3] / 255.0
-        nr = r * blend_factor(srgb, r, g, b, a, dr, dg, db, da, cr, cg, cb, ca, 0, False) \
-            + dr * blend_factor(drgb, r, g, b, a, dr, dg, db, da, cr, cg, cb, ca, 0, False)
-        ng = g * blend_factor(srgb, r, g, b, a, dr, dg, db, da, cr, cg, cb, ca, 1, False) \
-            + dg * blend_factor(drgb, r, g, b, a, dr, dg, db, da, cr, cg, cb, ca, 1, False)
-        nb = b * blend_factor(srgb, r, g, b, a, dr, dg, db, da, cr, cg, cb, ca, 2, False) \
-            + db * blend_factor(drgb, r, g, b, a, dr, dg, db, da, cr, cg, cb, ca, 2, False)
-        na = a * blend_factor(sal, r, g, b, a, dr, dg, db, da, cr, cg, cb, ca, 3, True) \
-            + da * blend_factor(dal, r, g, b, a, dr, dg, db, da, cr, cg, cb, ca, 3, True)
+        nr = blend_component(r, dr, cr, a, da, ca, srgb, drgb, False)
+        ng = blend_component(g, dg, cg, a, da, ca, srgb, drgb, False)
+        nb = blend_component(b, db, cb, a, da, ca, srgb, drgb, False)
+        na = blend_component(a, da, ca, a, da, ca, sal, dal, True)
         r, g, b, a = nr, ng, nb, na
     if cmask & C.WRITE_R:
         color[j, i, 0] = to_unorm8(r)

@@ -19,7 +19,7 @@ import numpy as np
 from numba import njit
 
 from . import state as S
-from .clip import guard_band, outcode, plane_distance, to_window
+from .clip import guard_band, load_vertex, outcode, plane_distance, to_window
 from .fragment import quantise_depth, shade_fragment
 
 
@@ -128,18 +128,17 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds):
     zmin = fst[S.F_Z_CLIP_MIN]
     flat = ist[S.I_FLAT] != 0
     rx0, ry0, rx1, ry1 = ist[S.I_RECT_X0], ist[S.I_RECT_Y0], ist[S.I_RECT_X1], ist[S.I_RECT_Y1]
-    va = np.empty(ncomp)
-    vb = np.empty(ncomp)
+    ends = np.empty((2, ncomp))
     pa = np.empty(ncomp)
     pb = np.empty(ncomp)
     col = np.zeros(max(k, 4))
     for s in range(segs.shape[0]):
         ia = segs[s, 0]
         ib = segs[s, 1]
-        va[:4] = clip[ia]
-        va[4:] = attrs[ia]
-        vb[:4] = clip[ib]
-        vb[4:] = attrs[ib]
+        load_vertex(ends, 0, clip, attrs, ia)
+        load_vertex(ends, 1, clip, attrs, ib)
+        va = ends[0]
+        vb = ends[1]
         t0, t1 = 0.0, 1.0
         if outcode(va, gx, gy, zmin) | outcode(vb, gx, gy, zmin):
             t0, t1 = _clip_segment(va, vb, gx, gy, zmin)

@@ -20,7 +20,7 @@ from numba import njit, prange
 
 from . import codes as C
 from . import state as S
-from .clip import MAX_CLIP_VERTS, clip_polygon, guard_band, outcode, to_window
+from .clip import MAX_CLIP_VERTS, clip_polygon, guard_band, load_vertex, outcode, to_window
 from .fragment import color_update, quantise_depth, shade_fragment
 from .span import depth_stencil_span, face_params
 
@@ -87,8 +87,7 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
         c_or = 0
         for v in range(3):
             idx = tris[t, v]
-            poly[v, :4] = clip[idx]
-            poly[v, 4:] = attrs[idx]
+            load_vertex(poly, v, clip, attrs, idx)
             oc = outcode(poly[v], gx, gy, zmin)
             c_and &= oc
             c_or |= oc
@@ -147,8 +146,11 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
                 cap *= 2
                 ni = np.empty((cap, N_TRI_I), np.int64)
                 nf = np.empty((cap, 3 * nq), np.float64)
-                ni[:count] = tri_i[:count]
-                nf[:count] = tri_f[:count]
+                for r in range(count):
+                    for c in range(N_TRI_I):
+                        ni[r, c] = tri_i[r, c]
+                    for c in range(3 * nq):
+                        nf[r, c] = tri_f[r, c]
                 tri_i = ni
                 tri_f = nf
             tri_i[count, T_X0] = fx[a0]
