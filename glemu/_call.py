@@ -56,7 +56,10 @@ def gl_call(kind="state", in_begin=False):
                 return fn(st, *args)
             except Fail as f:
                 record_error(st, f.code, name, args)
-                return None
+            except MemoryError:
+                # The spec's answer to a request too large to serve (a huge glReadPixels).
+                record_error(st, E.GL_OUT_OF_MEMORY, name, args)
+            return None
         return call
     return wrap
 

@@ -177,3 +177,10 @@ def test_small_stencil_reads_as_indices(fmt, bits):
     glClear(GL_STENCIL_BUFFER_BIT)
     a = glReadPixels(0, 0, 4, 4, GL_STENCIL_INDEX, GL_UNSIGNED_INT)
     assert (np.asarray(a) == (1 << bits) - 1).all()
+
+
+def test_request_too_large_is_out_of_memory(ctx):
+    """A rectangle no memory can hold: GL_OUT_OF_MEMORY, not a crash (spec 2.5: the state
+    of the GL is then undefined, but the context must keep working)."""
+    assert_raises_gl(GL_OUT_OF_MEMORY, glReadPixels, 0, 0, 10 ** 7, 10 ** 7, GL_RGBA, GL_FLOAT)
+    assert np.asarray(glReadPixels(0, 0, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE)).shape == (2, 2, 4)
