@@ -318,7 +318,7 @@ def main():
     print(f"(ratios of rates: above 1 means glemu is faster; (b) ratio near 1 means stencil is free;"
           f" (c) used {ntris} triangles of ~10 px)")
     if su:
-        print(f"(d) glemu start-up (fresh process: import + context + first draw)")
+        print("(d) glemu start-up (fresh process: import + context + first draw)")
         for k in ("cold", "warm"):
             s = su[k]
             print(f"    {k:5}: {s['wall']:.2f} s wall, of which import {s['import']:.2f} s, "

@@ -15,7 +15,7 @@ from .matrices import *  # noqa: F401,F403
 from .matrices import __all__ as _matrices_all
 from .queries import *  # noqa: F401,F403
 from .queries import __all__ as _queries_all
-from .state import BLEND_FACTORS, CAPABILITIES, COMPARE, MAX_VIEWPORT_DIM, STENCIL_OPS
+from .state import BLEND_FACTORS, COMPARE, MAX_VIEWPORT_DIM, STENCIL_OPS
 
 
 def _clamp01(v):

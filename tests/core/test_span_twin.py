@@ -5,7 +5,6 @@ import itertools
 import numpy as np
 import pytest
 
-from core import codes as C
 from core import formats
 from core import state as S
 from core.fragment import depth_stencil_update

@@ -3,7 +3,6 @@ shadow blended once per pixel (GL_LESS 2 + REPLACE), shadow volumes counted with
 and face culling. Each also runs its "bad" variant on Mesa to prove the scene shows the
 artefact the stencil removes."""
 import numpy as np
-import pytest
 
 from diffutil import compare, mesa_only
 
