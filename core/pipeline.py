@@ -38,7 +38,7 @@ def draw_triangles(fb, state, color, clip, attrs, tris, provoking):
         return
     k = attrs.shape[1]
     threads = numba.get_num_threads()
-    if threads > 1 and count > 0:
+    if threads > 1:
         t = tri_i[:count]
         w = np.ptp(t[:, 0:6:2], axis=1)
         h = np.ptp(t[:, 1:6:2], axis=1)
