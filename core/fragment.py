@@ -120,11 +120,13 @@ def quantise_depth(z, dmax):
 
 @njit(cache=True, inline='always')
 def to_unorm8(c):
+    """Colour in [0, 1] to 8 bits as llvmpipe converts: the product c * 255 in float32,
+    rounded to nearest even (measured: 0.3 gives 76, where c * 255 + 0.5 gives 77)."""
     if c <= 0.0:
         return 0
     if c >= 1.0:
         return 255
-    return int(c * 255.0 + 0.5)
+    return int(np.rint(np.float32(np.float32(c) * np.float32(255.0))))
 
 
 @njit(cache=True, inline='always')

@@ -7,6 +7,7 @@ import numba
 import numpy as np
 
 from . import state as S
+from .fragment import to_unorm8
 from .points_lines import draw_points, draw_lines
 from .triangles import raster_banded, raster_serial, setup_triangles
 
@@ -80,7 +81,7 @@ def clear(fb, color, rect, *, rgba=None, color_write=15, depth=None, stencil=Non
         for c in range(4):
             if color_write & (1 << c) and not (c == 3 and fb.alpha_bits == 0):
                 v = min(max(float(rgba[c]), 0.0), 1.0)
-                color[y0:y1, x0:x1, c] = int(v * 255.0 + 0.5)
+                color[y0:y1, x0:x1, c] = to_unorm8(v)
     f = fb.ds_format
     mask = 0
     value = 0

@@ -4,7 +4,8 @@ Each function validates, then stores state or hands a batch to core; the state r
 its translation to core live in state.py, geometry in immediate.py and matrices.py,
 queries in queries.py.
 """
-from core import pipeline
+from core import accum, pipeline
+from core import state as S
 
 from . import enums as E
 from ._call import Fail, check_enum, gl_call
@@ -193,7 +194,6 @@ def glClear(st, mask):
         sx, sy, sw, sh = st.scissor
         rect = (sx, sy, sx + sw, sy + sh)
     ps = st.pipeline_state()
-    from core import state as S
     color_write = int(ps.i[S.I_COLOR_WRITE])
     pipeline.clear(
         fb, st.draw_color_buffer(), rect,
@@ -201,9 +201,33 @@ def glClear(st, mask):
         depth=st.clear_depth if mask & E.GL_DEPTH_BUFFER_BIT and st.depth_write else None,
         stencil=st.clear_stencil if mask & E.GL_STENCIL_BUFFER_BIT else None,
         stencil_write_mask=st.stencil_write_mask)
-    if mask & E.GL_ACCUM_BUFFER_BIT and fb.accum is not None:
-        x0, y0, x1, y1 = rect
-        fb.accum[max(y0, 0):max(y1, 0), max(x0, 0):max(x1, 0)] = getattr(st, "clear_accum", (0.0,) * 4)
+    if mask & E.GL_ACCUM_BUFFER_BIT:
+        accum.clear_accum(fb, rect, st.clear_accum)
+
+
+# --- accumulation buffer -------------------------------------------------------------------
+_ACCUM_OPS = {E.GL_ACCUM: accum.ACCUM, E.GL_LOAD: accum.LOAD, E.GL_RETURN: accum.RETURN,
+              E.GL_MULT: accum.MULT, E.GL_ADD: accum.ADD}
+
+
+@gl_call()
+def glClearAccum(st, r, g, b, a):
+    st.clear_accum = tuple(min(max(float(c), -1.0), 1.0) for c in (r, g, b, a))
+
+
+@gl_call(kind="read")
+def glAccum(st, op, value):
+    check_enum(op, _ACCUM_OPS)
+    fb = st.ctx.fb
+    if fb.accum is None:
+        raise Fail(E.GL_INVALID_OPERATION)
+    # Like glClear, the accumulation operations are limited by the scissor box only.
+    rect = (0, 0, fb.width, fb.height)
+    if st.enabled[E.GL_SCISSOR_TEST]:
+        sx, sy, sw, sh = st.scissor
+        rect = (sx, sy, sx + sw, sy + sh)
+    accum.accumulate(fb, _ACCUM_OPS[op], value, rect, st.read_color_buffer(), st.draw_color_buffer(),
+                     int(st.pipeline_state().i[S.I_COLOR_WRITE]))
 
 
 @gl_call(kind="read")

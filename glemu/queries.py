@@ -75,6 +75,7 @@ _GETTERS = {
     E.GL_SCISSOR_BOX: ("i", lambda st: st.scissor),
     E.GL_COLOR_CLEAR_VALUE: ("n", lambda st: st.clear_color),
     E.GL_COLOR_WRITEMASK: ("b", lambda st: st.color_mask),
+    E.GL_ACCUM_CLEAR_VALUE: ("n", lambda st: st.clear_accum),
     E.GL_DOUBLEBUFFER: ("b", lambda st: (st.ctx.double,)),
     E.GL_STEREO: ("b", lambda st: (False,)),
     E.GL_RGBA_MODE: ("b", lambda st: (True,)),

@@ -73,6 +73,7 @@ class GLState:
         self.clear_depth = 1.0
         # Colour.
         self.clear_color = (0.0, 0.0, 0.0, 0.0)
+        self.clear_accum = (0.0, 0.0, 0.0, 0.0)
         self.color_mask = (True, True, True, True)
         self.alpha_func = E.GL_ALWAYS
         self.alpha_ref = 0.0

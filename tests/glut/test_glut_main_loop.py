@@ -266,7 +266,8 @@ def test_swap_outside_display_is_a_frame(tmp_path):
     reds = [int(np.asarray(Image.open(tmp_path / f"{i}.png"))[0, 0, 0]) for i in range(4)]
     # GLUT runs idle once before the first expose: its swap is frame 0; the first display
     # (drawing nothing) shows the same picture again; then one frame per idle swap.
-    assert reds == [26, 26, 51, 77]
+    # (0.3 becomes 76, as on Mesa: float32 0.3 * 255 is 76.5, rounded to even.)
+    assert reds == [26, 26, 51, 76]
 
 
 def test_default_output_name_and_environment_config(monkeypatch, tmp_path):

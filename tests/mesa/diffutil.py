@@ -73,7 +73,7 @@ def describe_mismatch(mesa, ours, color_tol=1, depth_tol=1, max_list=6):
     return "\n".join(out)
 
 
-def compare(scene, *, width=64, height=48, depth_bits=24, stencil_bits=8,
+def compare(scene, *, width=64, height=48, depth_bits=24, stencil_bits=8, accum_bits=0,
             stencil_levels=2, color_levels=2, depth_levels=0,
             color_tol=1, depth_tol=1, stencil=True, color=True, depth=True,
             mesa_depth_error=MESA_FLOAT32_DEPTH_ERROR, ignore=None):
@@ -86,7 +86,8 @@ def compare(scene, *, width=64, height=48, depth_bits=24, stencil_bits=8,
     bit-for-bit comparison, and the returned buffers are the unmodified ones."""
     if not mesa_available():
         pytest.skip("Mesa OSMesa (libosmesa6) and PyOpenGL are needed for reference runs")
-    kw = dict(width=width, height=height, depth_bits=depth_bits, stencil_bits=stencil_bits)
+    kw = dict(width=width, height=height, depth_bits=depth_bits, stencil_bits=stencil_bits,
+              accum_bits=accum_bits)
     mesa = run_mesa(scene, **kw)
     assert_nontrivial(mesa, stencil_levels=stencil_levels if stencil and stencil_bits else 0,
                       color_levels=color_levels if color else 0,
