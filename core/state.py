@@ -26,6 +26,7 @@ I_COLOR_WRITE = next(_i)            # WRITE_R | WRITE_G | WRITE_B | WRITE_A
 I_CULL = next(_i)                   # codes.CULL_*
 I_FRONT_POSITIVE = next(_i)         # 1: positive area in storage coordinates is the front face
 I_FLAT = next(_i)                   # 1: flat shading (attributes of the provoking vertex)
+I_TWO_SIDED_COLOR = next(_i)        # 1: attribute columns 4..7 are the back faces' colour
 I_SUBPIXEL_BITS = next(_i)
 I_OFFSET_FILL, I_OFFSET_LINE, I_OFFSET_POINT = next(_i), next(_i), next(_i)
 I_DEPTH_BITS, I_DEPTH_SHIFT, I_STENCIL_BITS, I_STENCIL_SHIFT = (next(_i) for _ in range(4))

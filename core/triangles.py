@@ -81,6 +81,8 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
     fx = np.empty(MAX_CLIP_VERTS, np.int64)
     fy = np.empty(MAX_CLIP_VERTS, np.int64)
     flat_attr = np.empty(k)
+    src = np.empty(k, np.int64)
+    two_sided = ist[S.I_TWO_SIDED_COLOR] != 0 and k >= 8
 
     for t in range(m):
         c_and = 63
@@ -131,10 +133,17 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
         front = (area > 0) == front_pos
         if cull == C.CULL_ALL or (cull == C.CULL_FRONT and front) or (cull == C.CULL_BACK and not front):
             continue
+        # Two-sided colour: attribute columns 4..7 hold the back colour; a back face swaps
+        # them into the first four, which the fragment stage reads.
+        swap = two_sided and not front
+        for a in range(k):
+            src[a] = a
+            if swap and a < 8:
+                src[a] = a + 4 if a < 4 else a - 4
         if flat:
             pv = prov[t]
             for a in range(k):
-                flat_attr[a] = attrs[pv, a]
+                flat_attr[a] = attrs[pv, src[a]]
         for v in range(1, nv - 1):
             a0, a1, a2 = 0, v, v + 1
             area2 = (fx[a1] - fx[a0]) * (fy[a2] - fy[a0]) - (fx[a2] - fx[a0]) * (fy[a1] - fy[a0])
@@ -190,8 +199,9 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
                 # Perspective-correct attributes: interpolate a/w and 1/w linearly in the window.
                 _plane(1, win[a0, 3], win[a1, 3], win[a2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
                 for a in range(k):
-                    _plane(2 + a, poly[a0, 4 + a] * win[a0, 3], poly[a1, 4 + a] * win[a1, 3],
-                           poly[a2, 4 + a] * win[a2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
+                    c = 4 + src[a]
+                    _plane(2 + a, poly[a0, c] * win[a0, 3], poly[a1, c] * win[a1, 3],
+                           poly[a2, c] * win[a2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
             count += 1
     return tri_i, tri_f, count
 

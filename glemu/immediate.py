@@ -87,6 +87,8 @@ def glBegin(st, mode):
     st.begin_mode = mode
     st.verts = []
     st.vcolors = []
+    st.vnormals = []
+    st.vtexcoords = []
 
 
 @gl_call(kind="transform", in_begin=True)
@@ -95,15 +97,15 @@ def glEnd(st):
     if mode is None:
         raise Fail(E.GL_INVALID_OPERATION)
     st.begin_mode = None
-    verts, colors = st.verts, st.vcolors
-    st.verts, st.vcolors = [], []
+    verts, colors, normals, texcoords = st.verts, st.vcolors, st.vnormals, st.vtexcoords
+    st.verts, st.vcolors, st.vnormals, st.vtexcoords = [], [], [], []
     n = len(verts)
     if n == 0:
         return
     kind, idx, prov = decompose(mode, n)
     if len(idx) == 0:
         return
-    st.submit(kind, verts, colors, st.mvp(), idx, prov)
+    st.submit(kind, verts, colors, normals, texcoords, idx, prov)
 
 
 def _emit(x, y, z, w):
@@ -115,6 +117,8 @@ def _emit(x, y, z, w):
         return  # outside glBegin/glEnd a vertex has no effect
     st.verts.append((x, y, z, w))
     st.vcolors.append(st.color)
+    st.vnormals.append(st.normal)
+    st.vtexcoords.append(st.texcoord)
 
 
 def glVertex2f(x, y):

@@ -12,6 +12,7 @@ from core import pipeline
 from core import state as S
 
 from . import enums as E
+from .lighting import light_vertices
 
 COMPARE = {E.GL_NEVER: C.NEVER, E.GL_LESS: C.LESS, E.GL_EQUAL: C.EQUAL, E.GL_LEQUAL: C.LEQUAL,
            E.GL_GREATER: C.GREATER, E.GL_NOTEQUAL: C.NOTEQUAL, E.GL_GEQUAL: C.GEQUAL,
@@ -86,6 +87,8 @@ class GLState:
         self.cull_face = E.GL_BACK
         self.front_face = E.GL_CCW
         self.shade_model = E.GL_SMOOTH
+        # Set when the vertex colours carry a back-face colour in attribute columns 4..7.
+        self.two_sided_color = False
         self.point_size = 1.0
         self.line_width = 1.0
         self.polygon_offset = (0.0, 0.0)
@@ -104,6 +107,8 @@ class GLState:
         self.begin_mode = None
         self.verts = []
         self.vcolors = []
+        self.vnormals = []
+        self.vtexcoords = []
         # Pending batch: lists of (kind, clip, attrs, indices, provoking).
         self._pending = []
         self._pending_kind = None
@@ -168,6 +173,7 @@ class GLState:
         # GL stores rows bottom-up, so counter-clockwise in the window is positive area.
         i[S.I_FRONT_POSITIVE] = self.front_face == E.GL_CCW
         i[S.I_FLAT] = self.shade_model == E.GL_FLAT
+        i[S.I_TWO_SIDED_COLOR] = self.two_sided_color
         i[S.I_OFFSET_FILL] = en[E.GL_POLYGON_OFFSET_FILL]
         i[S.I_OFFSET_LINE] = en[E.GL_POLYGON_OFFSET_LINE]
         i[S.I_OFFSET_POINT] = en[E.GL_POLYGON_OFFSET_POINT]
@@ -212,8 +218,8 @@ class GLState:
         return self._mvp
 
     # --- batches -------------------------------------------------------------------------
-    def submit(self, kind, verts, colors, mvp, indices, provoking):
-        """Queue one glBegin/glEnd's vertices (Python lists) with the matrix they go through.
+    def submit(self, kind, verts, colors, normals, texcoords, indices, provoking):
+        """Queue one glBegin/glEnd's vertices (Python lists) with the matrices they go through.
 
         Consecutive primitives of one kind are drawn together at the next flush, which
         turns all their vertices into arrays and transforms them at once: per primitive,
@@ -221,7 +227,8 @@ class GLState:
         if self._pending_kind is not None and self._pending_kind != kind:
             self.flush()
         self._pending_kind = kind
-        self._pending.append((verts, colors, mvp, indices, provoking))
+        self._pending.append((verts, colors, normals, texcoords, self.mvp(),
+                              self.stacks[E.GL_MODELVIEW][-1], indices, provoking))
         self._pending_vertices += len(verts)
         if self._pending_vertices >= MAX_PENDING_VERTICES:
             self.flush()
@@ -235,21 +242,30 @@ class GLState:
         self._pending_kind = None
         self._pending_vertices = 0
         v = np.array([p for b in batches for p in b[0]], np.float64)
-        # Colours are clamped per vertex, before rasterization (GL 1.x colour clamping).
-        attrs = np.clip(np.array([c for b in batches for c in b[1]], np.float64), 0.0, 1.0)
-        clip = np.empty_like(v)
+        colors = np.array([c for b in batches for c in b[1]], np.float64)
         offsets = np.cumsum([0] + [len(b[0]) for b in batches])
+        # Runs of batches under one matrix pair are transformed together.
+        groups = []
         start = 0
         for k in range(1, len(batches) + 1):
-            if k == len(batches) or batches[k][2] is not batches[start][2]:
-                a, b = offsets[start], offsets[k]
-                clip[a:b] = transform(v[a:b], batches[start][2])
+            if k == len(batches) or batches[k][4] is not batches[start][4]:
+                groups.append((offsets[start], offsets[k], batches[start][4], batches[start][5]))
                 start = k
+        clip = np.empty_like(v)
+        for a, b, mvp, _ in groups:
+            clip[a:b] = transform(v[a:b], mvp)
+        attrs = None
+        if self.enabled[E.GL_LIGHTING]:
+            normals = np.array([n for b in batches for n in b[2]], np.float64)
+            attrs = light_vertices(self, v, normals, colors, groups)
+        if attrs is None:
+            # Colours are clamped per vertex, before rasterization (GL 1.x colour clamping).
+            attrs = np.clip(colors, 0.0, 1.0)
         if len(batches) == 1:
-            idx, prov = batches[0][3], batches[0][4]
+            idx, prov = batches[0][6], batches[0][7]
         else:
-            idx = np.concatenate([b[3] + o for b, o in zip(batches, offsets)])
-            prov = np.concatenate([b[4] + o for b, o in zip(batches, offsets)])
+            idx = np.concatenate([b[6] + o for b, o in zip(batches, offsets)])
+            prov = np.concatenate([b[7] + o for b, o in zip(batches, offsets)])
         fb = self.ctx.fb
         ps = self.pipeline_state()
         color = self.draw_color_buffer()
