@@ -35,16 +35,30 @@ def current_state(name, args):
     return ctx.state
 
 
-def gl_call(kind="state", in_begin=False):
+def gl_call(kind="state", in_begin=False, immediate=False):
     """kind: 'state' (changes rasterization/fragment state), 'read' (needs drawing done),
     'transform' (matrix or current-vertex state: no flush needed). in_begin: allowed
-    between glBegin and glEnd."""
+    between glBegin and glEnd. immediate: executed at once even while a display list is
+    being compiled (spec 5.4); every other call is then recorded into the list."""
     def wrap(fn):
         name = fn.__name__
 
         @functools.wraps(fn)
         def call(*args):
             st = current_state(name, args)
+            if st.list_ops is not None and not immediate and not st.replaying:
+                st.list_ops.append(("call", call, args))
+                if st.list_compiling[1] != E.GL_COMPILE_AND_EXECUTE:
+                    return None
+                # Executed as well: what it calls in turn is not recorded a second time.
+                st.replaying += 1
+                try:
+                    return run(st, args)
+                finally:
+                    st.replaying -= 1
+            return run(st, args)
+
+        def run(st, args):
             if st.begin_mode is not None and not in_begin:
                 record_error(st, E.GL_INVALID_OPERATION, name, args)
                 return None
@@ -68,3 +82,16 @@ def check_enum(value, allowed):
     if value not in allowed:
         raise Fail(E.GL_INVALID_ENUM)
     return value
+
+
+def run_recorded(call, args):
+    """Run a recorded gl* call during display-list replay."""
+    return call(*args)
+
+
+def recording(st, token, value):
+    """Record a vertex-level token while compiling; True if the call must not run now."""
+    if st.list_ops is None or st.replaying:
+        return False
+    st.list_ops.append((token, value))
+    return st.list_compiling[1] != E.GL_COMPILE_AND_EXECUTE

@@ -12,10 +12,16 @@ from ._call import Fail, check_enum, gl_call
 from .enums import *  # noqa: F401,F403
 from .immediate import *  # noqa: F401,F403
 from .immediate import __all__ as _immediate_all
+from .lists import *  # noqa: F401,F403
+from .lists import __all__ as _lists_all
+from .lighting import *  # noqa: F401,F403
+from .lighting import __all__ as _lighting_all
 from .matrices import *  # noqa: F401,F403
 from .matrices import __all__ as _matrices_all
 from .queries import *  # noqa: F401,F403
 from .queries import __all__ as _queries_all
+from .pixels import *  # noqa: F401,F403
+from .pixels import __all__ as _pixels_all
 from .state import BLEND_FACTORS, COMPARE, MAX_VIEWPORT_DIM, STENCIL_OPS
 
 
@@ -230,12 +236,12 @@ def glAccum(st, op, value):
                      int(st.pipeline_state().i[S.I_COLOR_WRITE]))
 
 
-@gl_call(kind="read")
+@gl_call(kind="read", immediate=True)
 def glFinish(st):
     pass
 
 
-@gl_call(kind="read")
+@gl_call(kind="read", immediate=True)
 def glFlush(st):
     pass
 
@@ -243,4 +249,5 @@ def glFlush(st):
 __all__ = sorted(
     [n for n in dir(E) if n.startswith("GL_")]
     + [n for n, v in dict(globals()).items() if n.startswith("gl") and callable(v)]
-    + list(_immediate_all) + list(_matrices_all) + list(_queries_all))
+    + list(_immediate_all) + list(_lists_all) + list(_lighting_all) + list(_matrices_all) + list(_queries_all)
+    + list(_pixels_all))

@@ -5,6 +5,10 @@ import numpy as np
 
 from . import enums as E
 from .matrices import glMultMatrixd, glOrtho, glTranslated
+from .tess import *  # noqa: F401,F403
+from .tess import __all__ as _tess_all
+from .quadrics import *  # noqa: F401,F403
+from .quadrics import __all__ as _quadrics_all
 
 GLU_FALSE = 0
 GLU_TRUE = 1
@@ -60,4 +64,4 @@ def gluErrorString(code):
     return _GLU_ERRORS.get(code)
 
 
-__all__ = [n for n in dir() if n.startswith(("glu", "GLU_"))]
+__all__ = sorted(set([n for n in dir() if n.startswith(("glu", "GLU_"))] + list(_quadrics_all) + list(_tess_all)))

@@ -10,7 +10,7 @@ import numpy as np
 
 from . import context
 from . import enums as E
-from ._call import Fail, check_enum, gl_call
+from ._call import Fail, check_enum, gl_call, recording
 
 _PRIMITIVES = (E.GL_POINTS, E.GL_LINES, E.GL_LINE_LOOP, E.GL_LINE_STRIP, E.GL_TRIANGLES,
                E.GL_TRIANGLE_STRIP, E.GL_TRIANGLE_FAN, E.GL_QUADS, E.GL_QUAD_STRIP, E.GL_POLYGON)
@@ -113,6 +113,8 @@ def _emit(x, y, z, w):
     if ctx is None:
         return
     st = ctx.state
+    if st.list_ops is not None and recording(st, "vertex", (x, y, z, w)):
+        return
     if st.begin_mode is None:
         return  # outside glBegin/glEnd a vertex has no effect
     st.verts.append((x, y, z, w))
@@ -164,7 +166,10 @@ def glVertex(*v):
 def _set_color(r, g, b, a):
     ctx = context.current()
     if ctx is not None:
-        ctx.state.color = (float(r), float(g), float(b), float(a))
+        st = ctx.state
+        c = (float(r), float(g), float(b), float(a))
+        if st.list_ops is None or not recording(st, "color", c):
+            st.color = c
 
 
 def glColor3f(r, g, b):
@@ -263,7 +268,10 @@ def glColor(*c):
 def glNormal3f(x, y, z):
     ctx = context.current()
     if ctx is not None:
-        ctx.state.normal = (float(x), float(y), float(z))
+        st = ctx.state
+        n = (float(x), float(y), float(z))
+        if st.list_ops is None or not recording(st, "normal", n):
+            st.normal = n
 
 
 def glNormal3fv(v):
@@ -277,7 +285,10 @@ glNormal3dv = glNormal3fv
 def _set_texcoord(s, t=0.0, r=0.0, q=1.0):
     ctx = context.current()
     if ctx is not None:
-        ctx.state.texcoord = (float(s), float(t), float(r), float(q))
+        st = ctx.state
+        tc = (float(s), float(t), float(r), float(q))
+        if st.list_ops is None or not recording(st, "texcoord", tc):
+            st.texcoord = tc
 
 
 def glTexCoord1f(s):

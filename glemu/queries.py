@@ -8,6 +8,7 @@ normals: mapped linearly onto the integer range), 'm' a matrix (column-major).
 import numpy as np
 
 from . import enums as E
+from . import pixels as _pixels
 from ._call import Fail, check_enum, gl_call
 from .state import MAX_STACK, MAX_VIEWPORT_DIM
 
@@ -104,8 +105,34 @@ _GETTERS = {
     E.GL_RENDER_MODE: ("i", lambda st: (E.GL_RENDER,)),
     E.GL_PACK_ALIGNMENT: ("i", lambda st: (st.pixel_store.get(E.GL_PACK_ALIGNMENT, 4),)),
     E.GL_UNPACK_ALIGNMENT: ("i", lambda st: (st.pixel_store.get(E.GL_UNPACK_ALIGNMENT, 4),)),
+    E.GL_LIST_BASE: ("i", lambda st: (st.list_base,)),
+    E.GL_LIST_INDEX: ("i", lambda st: (st.list_compiling[0] if st.list_compiling else 0,)),
+    E.GL_LIST_MODE: ("i", lambda st: (st.list_compiling[1] if st.list_compiling else 0,)),
+    E.GL_MAX_LIST_NESTING: ("i", lambda st: (64,)),
+    E.GL_LIGHT_MODEL_AMBIENT: ("n", lambda st: st.lighting.model_ambient),
+    E.GL_LIGHT_MODEL_LOCAL_VIEWER: ("b", lambda st: (st.lighting.local_viewer,)),
+    E.GL_LIGHT_MODEL_TWO_SIDE: ("b", lambda st: (st.lighting.two_side,)),
+    E.GL_COLOR_MATERIAL_FACE: ("i", lambda st: (st.lighting.color_material_face,)),
+    E.GL_COLOR_MATERIAL_PARAMETER: ("i", lambda st: (st.lighting.color_material_mode,)),
+    E.GL_MAX_LIGHTS: ("i", lambda st: (8,)),
     E.GL_PERSPECTIVE_CORRECTION_HINT: ("i", lambda st: (st.hints.get(E.GL_PERSPECTIVE_CORRECTION_HINT, E.GL_DONT_CARE),)),
 }
+_GETTERS.update({
+    E.GL_CURRENT_RASTER_POSITION: ("f", lambda st: st.raster_pos),
+    E.GL_CURRENT_RASTER_POSITION_VALID: ("b", lambda st: (st.raster_valid,)),
+    E.GL_CURRENT_RASTER_COLOR: ("n", lambda st: st.raster_color),
+    E.GL_CURRENT_RASTER_DISTANCE: ("f", lambda st: (st.raster_distance,)),
+    E.GL_CURRENT_RASTER_TEXTURE_COORDS: ("f", lambda st: (0.0, 0.0, 0.0, 1.0)),
+    E.GL_ZOOM_X: ("f", lambda st: (st.pixel_zoom[0],)),
+    E.GL_ZOOM_Y: ("f", lambda st: (st.pixel_zoom[1],)),
+    E.GL_MAX_PIXEL_MAP_TABLE: ("i", lambda st: (_pixels.MAX_PIXEL_MAP_TABLE,)),
+})
+for _q, _m in _pixels.MAP_SIZE_QUERIES.items():
+    _GETTERS[_q] = ("i", (lambda m: lambda st: (len(_pixels.pixel_map(st, m)),))(_m))
+for _p in _pixels.TRANSFER_DEFAULTS:
+    _GETTERS[_p] = ("b" if _p in (E.GL_MAP_COLOR, E.GL_MAP_STENCIL) else
+                    "i" if _p in (E.GL_INDEX_SHIFT, E.GL_INDEX_OFFSET) else "f",
+                    (lambda p: lambda st: (_pixels.transfer(st, p),))(_p))
 for _cap in list(__import__("glemu.state", fromlist=["CAPABILITIES"]).CAPABILITIES):
     _GETTERS.setdefault(_cap, ("b", (lambda c: lambda st: (st.enabled[c],))(_cap)))
 
@@ -144,22 +171,22 @@ def _query(st, pname, out):
     return arr[0] if arr.size == 1 else arr
 
 
-@gl_call(kind="read")
+@gl_call(kind="read", immediate=True)
 def glGetIntegerv(st, pname):
     return _query(st, pname, "i")
 
 
-@gl_call(kind="read")
+@gl_call(kind="read", immediate=True)
 def glGetFloatv(st, pname):
     return _query(st, pname, "f")
 
 
-@gl_call(kind="read")
+@gl_call(kind="read", immediate=True)
 def glGetDoublev(st, pname):
     return _query(st, pname, "d")
 
 
-@gl_call(kind="read")
+@gl_call(kind="read", immediate=True)
 def glGetBooleanv(st, pname):
     return _query(st, pname, "b")
 
@@ -170,20 +197,20 @@ glGetDouble = glGetDoublev
 glGetBoolean = glGetBooleanv
 
 
-@gl_call(kind="read")
+@gl_call(kind="read", immediate=True)
 def glIsEnabled(st, cap):
     if cap not in st.enabled:
         raise Fail(E.GL_INVALID_ENUM)
     return np.uint8(st.enabled[cap])
 
 
-@gl_call(kind="read")
+@gl_call(kind="read", immediate=True)
 def glGetError(st):
     err, st.error = st.error, E.GL_NO_ERROR
     return err
 
 
-@gl_call(kind="read")
+@gl_call(kind="read", immediate=True)
 def glGetString(st, name):
     strings = {E.GL_VENDOR: VENDOR, E.GL_RENDERER: RENDERER, E.GL_VERSION: VERSION,
                E.GL_EXTENSIONS: EXTENSIONS}
@@ -198,7 +225,7 @@ _PIXEL_STORE = (E.GL_PACK_ALIGNMENT, E.GL_UNPACK_ALIGNMENT, E.GL_PACK_ROW_LENGTH
                 E.GL_UNPACK_SWAP_BYTES, E.GL_UNPACK_LSB_FIRST)
 
 
-@gl_call()
+@gl_call(immediate=True)
 def glPixelStorei(st, pname, param):
     check_enum(pname, _PIXEL_STORE)
     if pname in (E.GL_PACK_ALIGNMENT, E.GL_UNPACK_ALIGNMENT) and param not in (1, 2, 4, 8):
@@ -239,7 +266,7 @@ def _window_region(fb_h, fb_w, x, y, w, h, plane, channels):
     return out
 
 
-@gl_call(kind="read")
+@gl_call(kind="read", immediate=True)
 def glReadPixels(st, x, y, width, height, format, type, array=None):
     if width < 0 or height < 0:
         raise Fail(E.GL_INVALID_VALUE)

@@ -12,7 +12,6 @@ from core import pipeline
 from core import state as S
 
 from . import enums as E
-from .lighting import light_vertices
 
 COMPARE = {E.GL_NEVER: C.NEVER, E.GL_LESS: C.LESS, E.GL_EQUAL: C.EQUAL, E.GL_LEQUAL: C.LEQUAL,
            E.GL_GREATER: C.GREATER, E.GL_NOTEQUAL: C.NOTEQUAL, E.GL_GEQUAL: C.GEQUAL,
@@ -89,6 +88,9 @@ class GLState:
         self.shade_model = E.GL_SMOOTH
         # Set when the vertex colours carry a back-face colour in attribute columns 4..7.
         self.two_sided_color = False
+        # glLight, glLightModel, glMaterial, glColorMaterial (glemu/lighting.py).
+        from .lighting import LightingState   # here: lighting.py imports _call, which imports us
+        self.lighting = LightingState()
         self.point_size = 1.0
         self.line_width = 1.0
         self.polygon_offset = (0.0, 0.0)
@@ -96,6 +98,15 @@ class GLState:
         self.pixel_store = {}
         self.draw_buffer = E.GL_BACK if ctx.double else E.GL_FRONT
         self.read_buffer = self.draw_buffer
+        # Raster position (window x, y, z and clip w), its validity, colour and eye distance;
+        # pixel zoom, transfer modes and maps (glemu/pixels.py owns their meaning).
+        self.raster_pos = (0.0, 0.0, 0.0, 1.0)
+        self.raster_valid = True
+        self.raster_color = (1.0, 1.0, 1.0, 1.0)
+        self.raster_distance = 0.0
+        self.pixel_zoom = (1.0, 1.0)
+        self.pixel_transfer = {}
+        self.pixel_maps = {}
         # Transform.
         self.matrix_mode = E.GL_MODELVIEW
         self.stacks = {m: [np.eye(4)] for m in MAX_STACK}
@@ -103,6 +114,13 @@ class GLState:
         self.color = (1.0, 1.0, 1.0, 1.0)
         self.normal = (0.0, 0.0, 1.0)
         self.texcoord = (0.0, 0.0, 0.0, 1.0)
+        # Display lists (glemu/lists.py).
+        self.lists = {}
+        self.reserved_lists = set()
+        self.list_compiling = None   # (name, mode) while between glNewList and glEndList
+        self.list_ops = None         # the calls recorded so far
+        self.list_base = 0
+        self.replaying = 0           # > 0 while a list runs: nothing is recorded then
         # glBegin/glEnd.
         self.begin_mode = None
         self.verts = []
@@ -173,6 +191,8 @@ class GLState:
         # GL stores rows bottom-up, so counter-clockwise in the window is positive area.
         i[S.I_FRONT_POSITIVE] = self.front_face == E.GL_CCW
         i[S.I_FLAT] = self.shade_model == E.GL_FLAT
+        # Two-sided lighting gives back faces their own colour (light_vertices makes it).
+        self.two_sided_color = bool(en[E.GL_LIGHTING] and self.lighting.two_side)
         i[S.I_TWO_SIDED_COLOR] = self.two_sided_color
         i[S.I_OFFSET_FILL] = en[E.GL_POLYGON_OFFSET_FILL]
         i[S.I_OFFSET_LINE] = en[E.GL_POLYGON_OFFSET_LINE]
@@ -219,7 +239,8 @@ class GLState:
 
     # --- batches -------------------------------------------------------------------------
     def submit(self, kind, verts, colors, normals, texcoords, indices, provoking):
-        """Queue one glBegin/glEnd's vertices (Python lists) with the matrices they go through.
+        """Queue one glBegin/glEnd's vertices with the matrices they go through: lists of
+        tuples from immediate mode, or arrays from a compiled display list.
 
         Consecutive primitives of one kind are drawn together at the next flush, which
         turns all their vertices into arrays and transforms them at once: per primitive,
@@ -241,8 +262,8 @@ class GLState:
         self._pending = []
         self._pending_kind = None
         self._pending_vertices = 0
-        v = np.array([p for b in batches for p in b[0]], np.float64)
-        colors = np.array([c for b in batches for c in b[1]], np.float64)
+        v = _stack(batches, 0, 4)
+        colors = _stack(batches, 1, 4)
         offsets = np.cumsum([0] + [len(b[0]) for b in batches])
         # Runs of batches under one matrix pair are transformed together.
         groups = []
@@ -256,7 +277,8 @@ class GLState:
             clip[a:b] = transform(v[a:b], mvp)
         attrs = None
         if self.enabled[E.GL_LIGHTING]:
-            normals = np.array([n for b in batches for n in b[2]], np.float64)
+            from .lighting import light_vertices
+            normals = _stack(batches, 2, 3)
             attrs = light_vertices(self, v, normals, colors, groups)
         if attrs is None:
             # Colours are clamped per vertex, before rasterization (GL 1.x colour clamping).
@@ -275,6 +297,14 @@ class GLState:
             pipeline.draw_lines_batch(fb, ps, color, clip, attrs, idx, prov)
         else:
             pipeline.draw_points_batch(fb, ps, color, clip, attrs, idx)
+
+
+def _stack(batches, field, width):
+    """One (n, width) array of a per-vertex field over all batches; fields are lists of
+    tuples (immediate mode: one conversion for all) or arrays (display lists)."""
+    if all(isinstance(b[field], list) for b in batches):
+        return np.array([p for b in batches for p in b[field]], np.float64).reshape(-1, width)
+    return np.concatenate([np.asarray(b[field], np.float64).reshape(-1, width) for b in batches])
 
 
 def transform(v, m):
