@@ -10,6 +10,10 @@ pixels, which bounds the fixed-point edge products below 2^62. z is clipped exac
 Array copies are written as loops throughout core: Numba compiles slice assignment
 through its general broadcasting code, which cost seconds of cold start per function.
 
+User clip planes (glClipPlane) come as rows of clip-space coefficients (the façade maps
+its eye-space planes through the inverse projection, which is equivalent); they follow
+the six view-volume planes in the outcode bits and are clipped the same way.
+
 Intersections are always computed from the inside vertex towards the outside one, so an
 edge shared by two primitives is cut at the bit-identical point in both (watertightness).
 """
@@ -19,6 +23,7 @@ from numba import njit
 from . import state as S
 
 GUARD_PIXELS = float(1 << 20)
+# Each clip plane adds at most one vertex to a convex polygon: 3 + 6 view-volume + 6 user.
 MAX_CLIP_VERTS = 16
 
 
@@ -39,9 +44,33 @@ def load_vertex(dst, row, clip, attrs, idx):
         dst[row, 4 + c] = attrs[idx, c]
 
 
+NO_USER_PLANES = np.zeros((0, 4))
+N_FIXED_PLANES = 6
+ALL_PLANES = (1 << (N_FIXED_PLANES + S.MAX_USER_PLANES)) - 1
+
+
 @njit(cache=True)
-def plane_distance(v, p, gx, gy, zmin):
-    """Signed distance of homogeneous vertex v to clip plane p; >= 0 is inside."""
+def user_planes(ist, fst):
+    """The enabled user clip planes (rows a b c d in clip space: inside where
+    a x + b y + c z + d w >= 0), compacted; shape (n, 4)."""
+    mask = ist[S.I_CLIP_PLANES]
+    n = 0
+    for p in range(S.MAX_USER_PLANES):
+        n += (mask >> p) & 1
+    up = np.empty((n, 4))
+    r = 0
+    for p in range(S.MAX_USER_PLANES):
+        if (mask >> p) & 1:
+            for c in range(4):
+                up[r, c] = fst[S.F_CLIP_PLANE + 4 * p + c]
+            r += 1
+    return up
+
+
+@njit(cache=True)
+def plane_distance_user(v, p, gx, gy, zmin, up):
+    """Signed distance of homogeneous vertex v to clip plane p; >= 0 is inside. Planes 0..5
+    are the view volume's (x and y at the guard band), 6.. the rows of up (user planes)."""
     x, y, z, w = v[0], v[1], v[2], v[3]
     if p == 0:
         return z - zmin * w
@@ -53,27 +82,40 @@ def plane_distance(v, p, gx, gy, zmin):
         return gx * w - x
     if p == 4:
         return gy * w + y
-    return gy * w - y
+    if p == 5:
+        return gy * w - y
+    q = p - N_FIXED_PLANES
+    return up[q, 0] * x + up[q, 1] * y + up[q, 2] * z + up[q, 3] * w
 
 
 @njit(cache=True)
-def outcode(v, gx, gy, zmin):
+def plane_distance(v, p, gx, gy, zmin):
+    return plane_distance_user(v, p, gx, gy, zmin, NO_USER_PLANES)
+
+
+@njit(cache=True)
+def outcode_user(v, gx, gy, zmin, up):
     code = 0
-    for p in range(6):
-        d = plane_distance(v, p, gx, gy, zmin)
+    for p in range(N_FIXED_PLANES + up.shape[0]):
+        d = plane_distance_user(v, p, gx, gy, zmin, up)
         if not (d >= 0.0):  # NaN counts as outside
             code |= 1 << p
     return code
 
 
 @njit(cache=True)
-def clip_polygon(poly, nv, tmp, gx, gy, zmin, codes_or):
+def outcode(v, gx, gy, zmin):
+    return outcode_user(v, gx, gy, zmin, NO_USER_PLANES)
+
+
+@njit(cache=True)
+def clip_polygon_user(poly, nv, tmp, gx, gy, zmin, codes_or, up):
     """Sutherland-Hodgman against the planes named in codes_or; poly rows are (x y z w attrs...).
 
     Returns the new vertex count; the result is in poly.
     """
     ncomp = poly.shape[1]
-    for p in range(6):
+    for p in range(N_FIXED_PLANES + up.shape[0]):
         if not (codes_or >> p) & 1:
             continue
         if nv < 3:
@@ -81,8 +123,8 @@ def clip_polygon(poly, nv, tmp, gx, gy, zmin, codes_or):
         out = 0
         for a in range(nv):
             b = a + 1 if a + 1 < nv else 0
-            da = plane_distance(poly[a], p, gx, gy, zmin)
-            db = plane_distance(poly[b], p, gx, gy, zmin)
+            da = plane_distance_user(poly[a], p, gx, gy, zmin, up)
+            db = plane_distance_user(poly[b], p, gx, gy, zmin, up)
             a_in = da >= 0.0
             b_in = db >= 0.0
             if a_in:
@@ -108,6 +150,11 @@ def clip_polygon(poly, nv, tmp, gx, gy, zmin, codes_or):
             for c in range(ncomp):
                 poly[v, c] = tmp[v, c]
     return nv
+
+
+@njit(cache=True)
+def clip_polygon(poly, nv, tmp, gx, gy, zmin, codes_or):
+    return clip_polygon_user(poly, nv, tmp, gx, gy, zmin, codes_or, NO_USER_PLANES)
 
 
 @njit(cache=True)

@@ -46,9 +46,10 @@ def draw_triangles(fb, state, color, clip, attrs, tris, provoking):
         one2 = float(1 << (2 * int(state.i[S.I_SUBPIXEL_BITS])))
         pixels = float((w.astype(np.float64) * h).sum()) / one2 * 0.5
         if pixels >= PARALLEL_MIN_PIXELS:
-            raster_banded(tri_i, tri_f, count, k, state.i, state.f, color, fb.depth_stencil, threads * 4)
+            raster_banded(tri_i, tri_f, count, k, state.i, state.f, color, fb.depth_stencil,
+                          state.tex, state.tex_levels, threads * 4)
             return
-    raster_serial(tri_i, tri_f, count, k, state.i, state.f, color, fb.depth_stencil)
+    raster_serial(tri_i, tri_f, count, k, state.i, state.f, color, fb.depth_stencil, state.tex, state.tex_levels)
 
 
 def draw_lines_batch(fb, state, color, clip, attrs, segs, provoking):

@@ -19,7 +19,8 @@ import numpy as np
 from numba import njit
 
 from . import state as S
-from .clip import guard_band, load_vertex, outcode, plane_distance, to_window
+from .clip import (NO_USER_PLANES, N_FIXED_PLANES, guard_band, load_vertex, outcode_user, plane_distance_user,
+                   to_window, user_planes)
 from .fragment import quantise_depth, shade_fragment
 
 
@@ -44,12 +45,16 @@ def draw_points(clip, attrs, idx, ist, fst, color, ds):
     rx0, ry0, rx1, ry1 = ist[S.I_RECT_X0], ist[S.I_RECT_Y0], ist[S.I_RECT_X1], ist[S.I_RECT_Y1]
     units = fst[S.F_OFFSET_UNITS] if ist[S.I_OFFSET_POINT] else 0.0
     dbits = ist[S.I_DEPTH_BITS]
-    r_unit = 1.0 / ((1 << dbits) - 1) if dbits > 0 else 0.0
+    # Polygon offset's r (spec 3.5.5, implementation-defined): two depth units, as Mesa
+    # (gallium's offset stage and llvmpipe scale offset_units by 2 * mrd, measured).
+    r_unit = 2.0 / ((1 << dbits) - 1) if dbits > 0 else 0.0
     one = float(1 << ist[S.I_SUBPIXEL_BITS])
     col = np.zeros(max(k, 4))
+    up = user_planes(ist, fst)
     for p in range(idx.shape[0]):
         v = clip[idx[p]]
-        if outcode(v, 1.0, 1.0, zmin) != 0:
+        # A point outside the view volume or a user clip plane is discarded whole.
+        if outcode_user(v, 1.0, 1.0, zmin, up) != 0:
             continue
         xw, yw, zw, iw = to_window(v, fst)
         # Snapped to the subpixel grid like triangle vertices, so 24.99999 counts as 25.
@@ -101,12 +106,18 @@ def _diamond_exit(delta, slope):
 
 @njit(cache=True)
 def _clip_segment(a, b, gx, gy, zmin):
-    """Parametric clip of segment a->b; returns (t0, t1) with t0 > t1 meaning rejected."""
+    return _clip_segment_user(a, b, gx, gy, zmin, NO_USER_PLANES)
+
+
+@njit(cache=True)
+def _clip_segment_user(a, b, gx, gy, zmin, up):
+    """Parametric clip of segment a->b against the view volume and the user planes up;
+    returns (t0, t1) with t0 > t1 meaning rejected."""
     t0 = 0.0
     t1 = 1.0
-    for p in range(6):
-        da = plane_distance(a, p, gx, gy, zmin)
-        db = plane_distance(b, p, gx, gy, zmin)
+    for p in range(N_FIXED_PLANES + up.shape[0]):
+        da = plane_distance_user(a, p, gx, gy, zmin, up)
+        db = plane_distance_user(b, p, gx, gy, zmin, up)
         if not (da == da and db == db):
             return 1.0, 0.0
         if da < 0.0 and db < 0.0:
@@ -128,6 +139,7 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds):
     zmin = fst[S.F_Z_CLIP_MIN]
     flat = ist[S.I_FLAT] != 0
     rx0, ry0, rx1, ry1 = ist[S.I_RECT_X0], ist[S.I_RECT_Y0], ist[S.I_RECT_X1], ist[S.I_RECT_Y1]
+    up = user_planes(ist, fst)
     ends = np.empty((2, ncomp))
     pa = np.empty(ncomp)
     pb = np.empty(ncomp)
@@ -140,8 +152,8 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds):
         va = ends[0]
         vb = ends[1]
         t0, t1 = 0.0, 1.0
-        if outcode(va, gx, gy, zmin) | outcode(vb, gx, gy, zmin):
-            t0, t1 = _clip_segment(va, vb, gx, gy, zmin)
+        if outcode_user(va, gx, gy, zmin, up) | outcode_user(vb, gx, gy, zmin, up):
+            t0, t1 = _clip_segment_user(va, vb, gx, gy, zmin, up)
             if t0 > t1:
                 continue
         for c in range(ncomp):

@@ -30,6 +30,18 @@ I_TWO_SIDED_COLOR = next(_i)        # 1: attribute columns 4..7 are the back fac
 I_SUBPIXEL_BITS = next(_i)
 I_OFFSET_FILL, I_OFFSET_LINE, I_OFFSET_POINT = next(_i), next(_i), next(_i)
 I_DEPTH_BITS, I_DEPTH_SHIFT, I_STENCIL_BITS, I_STENCIL_SHIFT = (next(_i) for _ in range(4))
+# Texturing (core/texture.py codes): on/off, attribute column of s (t, q follow), base
+# format, filters, wraps, environment mode, number of mip levels in the packed image.
+I_TEXTURE, I_TEX_COL, I_TEX_BASE = next(_i), next(_i), next(_i)
+I_TEX_MIN_FILTER, I_TEX_MAG_FILTER, I_TEX_WRAP_S, I_TEX_WRAP_T = (next(_i) for _ in range(4))
+I_TEX_ENV_MODE, I_TEX_LEVELS = next(_i), next(_i)
+# Fog: on/off, core/texture.py FOG_* mode, attribute column of the fog coordinate.
+I_FOG, I_FOG_MODE, I_FOG_COL = next(_i), next(_i), next(_i)
+# Attribute columns from this one on are interpolated even under flat shading (texture
+# coordinates, fog coordinate); the colour columns before it are flat-shaded.
+I_SMOOTH_FROM = next(_i)
+I_CLIP_PLANES = next(_i)            # bit p: user clip plane p (F_CLIP_PLANE) enabled
+MAX_USER_PLANES = 6
 N_ISTATE = next(_i)
 
 _f = iter(range(1000))
@@ -44,6 +56,16 @@ F_OFFSET_FACTOR, F_OFFSET_UNITS = next(_f), next(_f)
 F_POINT_SIZE, F_LINE_WIDTH = next(_f), next(_f)
 F_BLEND_COLOR = next(_f)            # four slots: r g b a
 next(_f), next(_f), next(_f)
+F_TEX_ENV_COLOR = next(_f)          # four slots
+next(_f), next(_f), next(_f)
+F_TEX_BORDER = next(_f)             # four slots
+next(_f), next(_f), next(_f)
+F_FOG_DENSITY, F_FOG_START, F_FOG_END = next(_f), next(_f), next(_f)
+F_FOG_COLOR = next(_f)              # four slots
+next(_f), next(_f), next(_f)
+F_CLIP_PLANE = next(_f)             # MAX_USER_PLANES x (a b c d) in clip space
+for _ in range(4 * MAX_USER_PLANES - 1):
+    next(_f)
 N_FSTATE = next(_f)
 
 
@@ -74,3 +96,9 @@ class PipelineState:
         f[F_PIXEL_CENTER] = 0.5
         f[F_POINT_SIZE] = 1.0
         f[F_LINE_WIDTH] = 1.0
+        i[I_SMOOTH_FROM] = 1 << 30
+        f[F_FOG_DENSITY] = 1.0
+        f[F_FOG_END] = 1.0
+        # The bound texture's packed mip levels (core/texture.py), empty when unused.
+        self.tex = np.zeros(4, np.float32)
+        self.tex_levels = np.zeros((1, 3), np.int64)

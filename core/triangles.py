@@ -20,9 +20,11 @@ from numba import njit, prange
 
 from . import codes as C
 from . import state as S
-from .clip import MAX_CLIP_VERTS, clip_polygon, guard_band, load_vertex, outcode, to_window
+from .clip import (ALL_PLANES, MAX_CLIP_VERTS, clip_polygon_user, guard_band, load_vertex, outcode_user,
+                   to_window, user_planes)
 from .fragment import color_update, quantise_depth, shade_fragment
 from .span import depth_stencil_span, face_params
+from .texture import texture_fog_fragment
 
 # tri_i columns
 T_X0, T_Y0, T_X1, T_Y1, T_X2, T_Y2, T_BACK = range(7)
@@ -63,12 +65,16 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
     cen = fst[S.F_PIXEL_CENTER]
     gx, gy = guard_band(fst)
     zmin = fst[S.F_Z_CLIP_MIN]
+    up = user_planes(ist, fst)
     flat = ist[S.I_FLAT] != 0
+    smooth_from = ist[S.I_SMOOTH_FROM]
     cull = ist[S.I_CULL]
     front_pos = ist[S.I_FRONT_POSITIVE] != 0
     offset_on = ist[S.I_OFFSET_FILL] != 0
     dbits = ist[S.I_DEPTH_BITS]
-    r_unit = 1.0 / ((1 << dbits) - 1) if dbits > 0 else 0.0
+    # Polygon offset's r (spec 3.5.5, implementation-defined): two depth units, as Mesa
+    # (gallium's offset stage and llvmpipe scale offset_units by 2 * mrd, measured).
+    r_unit = 2.0 / ((1 << dbits) - 1) if dbits > 0 else 0.0
     rx0 = ist[S.I_RECT_X0]
     ry0 = ist[S.I_RECT_Y0]
     rx1 = ist[S.I_RECT_X1]
@@ -85,19 +91,19 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
     two_sided = ist[S.I_TWO_SIDED_COLOR] != 0 and k >= 8
 
     for t in range(m):
-        c_and = 63
+        c_and = ALL_PLANES
         c_or = 0
         for v in range(3):
             idx = tris[t, v]
             load_vertex(poly, v, clip, attrs, idx)
-            oc = outcode(poly[v], gx, gy, zmin)
+            oc = outcode_user(poly[v], gx, gy, zmin, up)
             c_and &= oc
             c_or |= oc
         if c_and != 0:
             continue
         nv = 3
         if c_or != 0:
-            nv = clip_polygon(poly, nv, tmp, gx, gy, zmin, c_or)
+            nv = clip_polygon_user(poly, nv, tmp, gx, gy, zmin, c_or, up)
             if nv < 3:
                 continue
         ok = True
@@ -187,7 +193,7 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
                 # Polygon offset: factor * max(|dz/dx|, |dz/dy|) + units * r (one depth unit).
                 mslope = max(abs(row[1]), abs(row[2]))
                 row[0] += fst[S.F_OFFSET_FACTOR] * mslope + fst[S.F_OFFSET_UNITS] * r_unit
-            if flat:
+            if flat and smooth_from >= k:
                 row[3] = 1.0
                 row[4] = 0.0
                 row[5] = 0.0
@@ -195,6 +201,19 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
                     row[6 + 3 * a] = flat_attr[a]
                     row[7 + 3 * a] = 0.0
                     row[8 + 3 * a] = 0.0
+            elif flat:
+                # Flat colours with smooth texture/fog coordinates: the flat value c is
+                # stored as the plane c/w, which the rasterizer's 1/w divides back out.
+                _plane(1, win[a0, 3], win[a1, 3], win[a2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
+                for a in range(k):
+                    if a < smooth_from:
+                        row[6 + 3 * a] = flat_attr[a] * row[3]
+                        row[7 + 3 * a] = flat_attr[a] * row[4]
+                        row[8 + 3 * a] = flat_attr[a] * row[5]
+                    else:
+                        c = 4 + src[a]
+                        _plane(2 + a, poly[a0, c] * win[a0, 3], poly[a1, c] * win[a1, 3],
+                               poly[a2, c] * win[a2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
             else:
                 # Perspective-correct attributes: interpolate a/w and 1/w linearly in the window.
                 _plane(1, win[a0, 3], win[a1, 3], win[a2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
@@ -219,13 +238,16 @@ def _span_limits(A, K, t, AS, lo, hi):
 
 
 @njit(cache=True)
-def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, row0, row1):
+def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, row0, row1):
     """Rasterize records [0, count) into rows [row0, row1) of the raster rectangle.
 
     Per span: depth and stencil for the whole span first (span.depth_stencil_span, which
     vectorises), then colour for the surviving pixels. The alpha test comes before the
     stencil test, so with it on each fragment goes through fragment.shade_fragment's
-    steps one at a time instead. State is read once into locals: stores to the buffers
+    steps one at a time instead. Texturing and fog (texture.texture_fog_fragment) come
+    before both, on the colour of each fragment that reaches the colour path (the spec
+    places them before the alpha test; no other stage before colour reads the colour).
+    State is read once into locals: stores to the buffers
     could otherwise alias the state vectors and force reloads per pixel.
     """
     sub = ist[S.I_SUBPIXEL_BITS]
@@ -262,6 +284,9 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, row0, row1):
     alive = np.zeros(max(rx1 - rx0, 1), np.int64)
     no_alive = np.zeros(0, np.int64)
     attr = np.zeros(max(k, 4))
+    shade_tex = ist[S.I_TEXTURE] != 0 or ist[S.I_FOG] != 0
+    tex_out = np.zeros(4)
+    tex_tmp = np.zeros(4)
     for t in range(count):
         X0 = tri_i[t, T_X0]
         Y0 = tri_i[t, T_Y0]
@@ -319,7 +344,11 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, row0, row1):
                         b3 = 6 + 3 * a
                         attr[a] = (tri_f[t, b3] + tri_f[t, b3 + 1] * i + tri_f[t, b3 + 2] * j) * w_
                     z = min(max(zrow + pzx * i, zlo), zhi)
-                    shade_fragment(i, j, quantise_depth(z, dmax), attr[0], attr[1], attr[2], attr[3],
+                    r, g, b, a_ = attr[0], attr[1], attr[2], attr[3]
+                    if shade_tex:
+                        r, g, b, a_ = texture_fog_fragment(i, j, tri_f, t, attr, r, g, b, a_, ist, fst,
+                                                           tex, tex_levels, tex_out, tex_tmp)
+                    shade_fragment(i, j, quantise_depth(z, dmax), r, g, b, a_,
                                    is_back, ist, fst, color, ds)
                 continue
             if ds_on:
@@ -334,17 +363,21 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, row0, row1):
                 for a in range(k):
                     b3 = 6 + 3 * a
                     attr[a] = (tri_f[t, b3] + tri_f[t, b3 + 1] * i + tri_f[t, b3 + 2] * j) * w_
-                color_update(color, j, i, attr[0], attr[1], attr[2], attr[3], cmask, blend,
+                r, g, b, a_ = attr[0], attr[1], attr[2], attr[3]
+                if shade_tex:
+                    r, g, b, a_ = texture_fog_fragment(i, j, tri_f, t, attr, r, g, b, a_, ist, fst,
+                                                       tex, tex_levels, tex_out, tex_tmp)
+                color_update(color, j, i, r, g, b, a_, cmask, blend,
                              srgb, drgb, sal, dal, cr, cg, cb, ca)
 
 
 @njit(cache=True)
-def raster_serial(tri_i, tri_f, count, k, ist, fst, color, ds):
-    raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, ist[S.I_RECT_Y0], ist[S.I_RECT_Y1])
+def raster_serial(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels):
+    raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ist[S.I_RECT_Y0], ist[S.I_RECT_Y1])
 
 
 @njit(cache=True, parallel=True)
-def raster_banded(tri_i, tri_f, count, k, ist, fst, color, ds, nbands):
+def raster_banded(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, nbands):
     """Bands of rows in parallel; each band walks every record in order (no two threads share a pixel)."""
     y0 = ist[S.I_RECT_Y0]
     y1 = ist[S.I_RECT_Y1]
@@ -352,4 +385,4 @@ def raster_banded(tri_i, tri_f, count, k, ist, fst, color, ds, nbands):
     for b in prange(nbands):
         r0 = y0 + (h * b) // nbands
         r1 = y0 + (h * (b + 1)) // nbands
-        raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, r0, r1)
+        raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, r0, r1)

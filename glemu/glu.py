@@ -9,6 +9,7 @@ from .tess import *  # noqa: F401,F403
 from .tess import __all__ as _tess_all
 from .quadrics import *  # noqa: F401,F403
 from .quadrics import __all__ as _quadrics_all
+from .texture import gluBuild2DMipmaps  # noqa: F401
 
 GLU_FALSE = 0
 GLU_TRUE = 1

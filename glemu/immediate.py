@@ -89,6 +89,7 @@ def glBegin(st, mode):
     st.vcolors = []
     st.vnormals = []
     st.vtexcoords = []
+    st.vedges = []
 
 
 @gl_call(kind="transform", in_begin=True)
@@ -98,14 +99,20 @@ def glEnd(st):
         raise Fail(E.GL_INVALID_OPERATION)
     st.begin_mode = None
     verts, colors, normals, texcoords = st.verts, st.vcolors, st.vnormals, st.vtexcoords
-    st.verts, st.vcolors, st.vnormals, st.vtexcoords = [], [], [], []
+    flags = st.vedges
+    st.verts, st.vcolors, st.vnormals, st.vtexcoords, st.vedges = [], [], [], [], []
     n = len(verts)
     if n == 0:
         return
     kind, idx, prov = decompose(mode, n)
     if len(idx) == 0:
         return
-    st.submit(kind, verts, colors, normals, texcoords, idx, prov)
+    edges = None
+    if kind == "triangles":
+        # Which triangle edges are polygon edges, for glPolygonMode (glemu/polygon.py).
+        from .polygon import edge_masks
+        edges = edge_masks(mode, n, idx, None if all(flags) else flags)
+    st.submit(kind, verts, colors, normals, texcoords, idx, prov, edges=edges)
 
 
 def _emit(x, y, z, w):
@@ -121,6 +128,7 @@ def _emit(x, y, z, w):
     st.vcolors.append(st.color)
     st.vnormals.append(st.normal)
     st.vtexcoords.append(st.texcoord)
+    st.vedges.append(st.edge_flag)
 
 
 def glVertex2f(x, y):

@@ -28,6 +28,7 @@ class _Block:
     def __init__(self, segments):
         self.segments = segments
         verts, cols, norms, texs, idx, prov = [], [], [], [], [], []
+        edges = []      # polygon edges of the triangles, for glPolygonMode (edge flags: all TRUE)
         cur = {"color": None, "normal": None, "texcoord": None}
         self.kind = None
         for mode, tokens in segments:
@@ -46,6 +47,9 @@ class _Block:
                     self.kind = kind
                     idx.append(i + start)
                     prov.append(p + start)
+                    if kind == "triangles":
+                        from .polygon import boundary_edges
+                        edges.append(boundary_edges(mode, len(verts) - start))
         self.final = cur
         self.n = len(verts)
         self.verts = np.array(verts, np.float64).reshape(-1, 4)
@@ -54,6 +58,7 @@ class _Block:
         self.texcoords, self.inherit_texcoord = _column(texs, 4)
         self.idx = np.concatenate(idx).astype(np.int32) if idx else None
         self.prov = np.concatenate(prov).astype(np.int32) if prov else None
+        self.edges = np.concatenate(edges) if edges and len(edges) == len(idx) else None
 
     def replay(self, st):
         if st.begin_mode is not None:
@@ -75,7 +80,7 @@ class _Block:
                       _fill(self.colors, self.inherit_color, st.color),
                       _fill(self.normals, self.inherit_normal, st.normal),
                       _fill(self.texcoords, self.inherit_texcoord, st.texcoord),
-                      self.idx, self.prov)
+                      self.idx, self.prov, edges=self.edges)
         for attr in ("color", "normal", "texcoord"):
             if self.final[attr] is not None:
                 setattr(st, attr, self.final[attr])

@@ -15,6 +15,7 @@ from core import pixels as P
 from . import context
 from . import enums as E
 from ._call import Fail, check_enum, gl_call
+from .feedback import feedback_pixels
 from .lighting import light_vertices
 from .state import transform
 
@@ -343,6 +344,8 @@ def _glDrawPixels(st, width, height, format, type, img):
     if (format == E.GL_STENCIL_INDEX and not fb.stencil_bits) or \
             (format == E.GL_DEPTH_COMPONENT and not fb.depth_bits):
         raise Fail(E.GL_INVALID_OPERATION)
+    if st.render_mode == E.GL_FEEDBACK:
+        return feedback_pixels(st, E.GL_DRAW_PIXEL_TOKEN)
     if not st.raster_valid or width == 0 or height == 0:
         return
     if format == E.GL_STENCIL_INDEX:
@@ -367,6 +370,8 @@ def glCopyPixels(st, x, y, width, height, type):
     fb = st.ctx.fb
     if (type == E.GL_STENCIL and not fb.stencil_bits) or (type == E.GL_DEPTH and not fb.depth_bits):
         raise Fail(E.GL_INVALID_OPERATION)
+    if st.render_mode == E.GL_FEEDBACK:
+        return feedback_pixels(st, E.GL_COPY_PIXEL_TOKEN)
     if not st.raster_valid or width == 0 or height == 0:
         return
     x, y, width, height = int(x), int(y), int(width), int(height)
@@ -408,7 +413,9 @@ def _glBitmap(st, width, height, xorig, yorig, xmove, ymove, bits):
         return
     width, height = int(width), int(height)
     xr, yr, zr, wr = st.raster_pos
-    if bits is not None:
+    if st.render_mode == E.GL_FEEDBACK:
+        feedback_pixels(st, E.GL_BITMAP_TOKEN)
+    elif bits is not None:
         rgba = np.broadcast_to(_raster_color(st), (height, width, 4))
         fb = st.ctx.fb
         origin = (float(np.floor(xr - float(xorig))), float(np.floor(yr - float(yorig))))

@@ -8,7 +8,10 @@ normals: mapped linearly onto the integer range), 'm' a matrix (column-major).
 import numpy as np
 
 from . import enums as E
+from . import fog as _fog
 from . import pixels as _pixels
+from . import attrib as _attrib
+from . import texture as _texture
 from ._call import Fail, check_enum, gl_call
 from .state import MAX_STACK, MAX_VIEWPORT_DIM
 
@@ -102,7 +105,9 @@ _GETTERS = {
     E.GL_READ_BUFFER: ("i", lambda st: (st.read_buffer,)),
     E.GL_POLYGON_OFFSET_FACTOR: ("f", lambda st: (st.polygon_offset[0],)),
     E.GL_POLYGON_OFFSET_UNITS: ("f", lambda st: (st.polygon_offset[1],)),
-    E.GL_RENDER_MODE: ("i", lambda st: (E.GL_RENDER,)),
+    E.GL_RENDER_MODE: ("i", lambda st: (st.render_mode,)),
+    E.GL_FEEDBACK_BUFFER_SIZE: ("i", lambda st: (st.feedback.size if st.feedback else 0,)),
+    E.GL_FEEDBACK_BUFFER_TYPE: ("i", lambda st: (st.feedback.type if st.feedback else E.GL_2D,)),
     E.GL_PACK_ALIGNMENT: ("i", lambda st: (st.pixel_store.get(E.GL_PACK_ALIGNMENT, 4),)),
     E.GL_UNPACK_ALIGNMENT: ("i", lambda st: (st.pixel_store.get(E.GL_UNPACK_ALIGNMENT, 4),)),
     E.GL_LIST_BASE: ("i", lambda st: (st.list_base,)),
@@ -133,6 +138,25 @@ for _p in _pixels.TRANSFER_DEFAULTS:
     _GETTERS[_p] = ("b" if _p in (E.GL_MAP_COLOR, E.GL_MAP_STENCIL) else
                     "i" if _p in (E.GL_INDEX_SHIFT, E.GL_INDEX_OFFSET) else "f",
                     (lambda p: lambda st: (_pixels.transfer(st, p),))(_p))
+# Texturing and fog (glemu/texture.py, glemu/fog.py).
+_GETTERS.update({
+    E.GL_TEXTURE_BINDING_2D: ("i", lambda st: (_texture.texture_state(st).bound,)),
+    E.GL_MAX_TEXTURE_SIZE: ("i", lambda st: (_texture.MAX_TEXTURE_SIZE,)),
+    E.GL_FOG_MODE: ("i", lambda st: (_fog.fog_state(st).mode,)),
+    E.GL_FOG_DENSITY: ("f", lambda st: (_fog.fog_state(st).density,)),
+    E.GL_FOG_START: ("f", lambda st: (_fog.fog_state(st).start,)),
+    E.GL_FOG_END: ("f", lambda st: (_fog.fog_state(st).end,)),
+    E.GL_FOG_INDEX: ("f", lambda st: (_fog.fog_state(st).index,)),
+    E.GL_FOG_COLOR: ("n", lambda st: _fog.fog_state(st).color),
+})
+# glPolygonMode, glEdgeFlag (glemu/polygon.py).
+_GETTERS.update({
+    E.GL_POLYGON_MODE: ("i", lambda st: st.polygon_mode),
+    E.GL_EDGE_FLAG: ("b", lambda st: (st.edge_flag,)),
+    E.GL_MAX_CLIP_PLANES: ("i", lambda st: (6,)),
+    E.GL_ATTRIB_STACK_DEPTH: ("i", lambda st: (_attrib.attrib_stack_depth(st),)),
+    E.GL_MAX_ATTRIB_STACK_DEPTH: ("i", lambda st: (_attrib.MAX_ATTRIB_STACK_DEPTH,)),
+})
 for _cap in list(__import__("glemu.state", fromlist=["CAPABILITIES"]).CAPABILITIES):
     _GETTERS.setdefault(_cap, ("b", (lambda c: lambda st: (st.enabled[c],))(_cap)))
 

@@ -88,12 +88,21 @@ class GLState:
         self.shade_model = E.GL_SMOOTH
         # Set when the vertex colours carry a back-face colour in attribute columns 4..7.
         self.two_sided_color = False
+        # Set by _build_pipeline_state: a complete texture is used / fog is on.
+        self.texturing = False
+        self.fogging = False
         # glLight, glLightModel, glMaterial, glColorMaterial (glemu/lighting.py).
         from .lighting import LightingState   # here: lighting.py imports _call, which imports us
         self.lighting = LightingState()
         self.point_size = 1.0
         self.line_width = 1.0
         self.polygon_offset = (0.0, 0.0)
+        # glPolygonMode (front, back) and the current edge flag (glemu/polygon.py).
+        self.polygon_mode = (E.GL_FILL, E.GL_FILL)
+        self.edge_flag = True
+        # glClipPlane: eye-space planes (glemu/clipping.py); the projection of pending batches.
+        self.clip_planes = [np.zeros(4) for _ in range(S.MAX_USER_PLANES)]
+        self._clip_projection = None
         self.hints = {}
         self.pixel_store = {}
         self.draw_buffer = E.GL_BACK if ctx.double else E.GL_FRONT
@@ -121,12 +130,16 @@ class GLState:
         self.list_ops = None         # the calls recorded so far
         self.list_base = 0
         self.replaying = 0           # > 0 while a list runs: nothing is recorded then
+        # glRenderMode; the feedback buffer (glemu/feedback.py owns it).
+        self.render_mode = E.GL_RENDER
+        self.feedback = None
         # glBegin/glEnd.
         self.begin_mode = None
         self.verts = []
         self.vcolors = []
         self.vnormals = []
         self.vtexcoords = []
+        self.vedges = []
         # Pending batch: lists of (kind, clip, attrs, indices, provoking).
         self._pending = []
         self._pending_kind = None
@@ -195,9 +208,14 @@ class GLState:
         self.two_sided_color = bool(en[E.GL_LIGHTING] and self.lighting.two_side)
         i[S.I_TWO_SIDED_COLOR] = self.two_sided_color
         i[S.I_OFFSET_FILL] = en[E.GL_POLYGON_OFFSET_FILL]
-        i[S.I_OFFSET_LINE] = en[E.GL_POLYGON_OFFSET_LINE]
-        i[S.I_OFFSET_POINT] = en[E.GL_POLYGON_OFFSET_POINT]
+        # Line and point offsets apply to polygons drawn in line or point mode only, which
+        # glemu/polygon.py offsets itself: core's plain points and lines are never offset.
+        i[S.I_OFFSET_LINE] = 0
+        i[S.I_OFFSET_POINT] = 0
         f[S.F_OFFSET_FACTOR], f[S.F_OFFSET_UNITS] = self.polygon_offset
+        # User clip planes: the mask here; their clip-space equations are written at flush
+        # (glemu/clipping.py), as they depend on the batch's projection.
+        i[S.I_CLIP_PLANES] = sum(1 << p for p in range(S.MAX_USER_PLANES) if en[E.GL_CLIP_PLANE0 + p])
         f[S.F_POINT_SIZE] = self.point_size
         f[S.F_LINE_WIDTH] = self.line_width
         # GL conventions: pixel centres at +0.5, y up, clip z in [-w, w].
@@ -206,6 +224,12 @@ class GLState:
         f[S.F_Z_SCALE] = 0.5
         f[S.F_Z_BIAS] = 0.5
         f[S.F_Z_CLIP_MIN] = -1.0
+        # Texturing and fog (glemu/texture.py, glemu/fog.py); flush names their columns.
+        from . import fog, texture
+        self.texturing = texture.apply_pipeline_state(self, ps)
+        self.fogging = bool(en[E.GL_FOG])
+        if self.fogging:
+            fog.apply_pipeline_state(self, ps, 0)
         return ps
 
     # --- buffers -------------------------------------------------------------------------
@@ -238,18 +262,30 @@ class GLState:
         return self._mvp
 
     # --- batches -------------------------------------------------------------------------
-    def submit(self, kind, verts, colors, normals, texcoords, indices, provoking):
+    def submit(self, kind, verts, colors, normals, texcoords, indices, provoking, edges=None):
         """Queue one glBegin/glEnd's vertices with the matrices they go through: lists of
-        tuples from immediate mode, or arrays from a compiled display list.
+        tuples from immediate mode, or arrays from a compiled display list. edges: for
+        triangles, the per-triangle masks of polygon edges (glemu/polygon.py), None: all.
 
         Consecutive primitives of one kind are drawn together at the next flush, which
         turns all their vertices into arrays and transforms them at once: per primitive,
         numpy's call overhead would cost more than drawing a small quad."""
         if self._pending_kind is not None and self._pending_kind != kind:
             self.flush()
+        if self.pipeline_state().i[S.I_CLIP_PLANES]:
+            # User planes are mapped to clip space by one projection per flush.
+            proj = self.stacks[E.GL_PROJECTION][-1]
+            if self._pending and self._clip_projection is not proj:
+                self.flush()
+            self._clip_projection = proj
         self._pending_kind = kind
+        if self.enabled[E.GL_TEXTURE_2D] and getattr(self, "render_mode", E.GL_RENDER) == E.GL_RENDER:
+            tm = self.stacks[E.GL_TEXTURE][-1]
+            if not np.array_equal(tm, _IDENTITY):
+                # Texture coordinates go through the texture matrix of their vertex's time.
+                texcoords = transform(np.asarray(texcoords, np.float64).reshape(-1, 4), tm)
         self._pending.append((verts, colors, normals, texcoords, self.mvp(),
-                              self.stacks[E.GL_MODELVIEW][-1], indices, provoking))
+                              self.stacks[E.GL_MODELVIEW][-1], indices, provoking, edges))
         self._pending_vertices += len(verts)
         if self._pending_vertices >= MAX_PENDING_VERTICES:
             self.flush()
@@ -290,13 +326,51 @@ class GLState:
             prov = np.concatenate([b[7] + o for b, o in zip(batches, offsets)])
         fb = self.ctx.fb
         ps = self.pipeline_state()
+        if ps.i[S.I_CLIP_PLANES]:
+            from .clipping import apply_clip_planes
+            apply_clip_planes(self, ps, self._clip_projection)
+        if self.render_mode == E.GL_FEEDBACK:
+            from .feedback import feedback_batch   # here: feedback imports _call, which imports us
+            tex = transform(_stack(batches, 3, 4), self.stacks[E.GL_TEXTURE][-1])
+            feedback_batch(self, ps, kind, clip, attrs, idx, prov, tex)
+            return
+        attrs = self._texture_fog_columns(ps, attrs, batches, v, groups)
         color = self.draw_color_buffer()
-        if kind == "triangles":
+        if kind == "triangles" and self.polygon_mode != (E.GL_FILL, E.GL_FILL):
+            from .polygon import ALL_EDGES, draw_polygons
+            edges = np.concatenate([np.full(len(b[6]), ALL_EDGES, np.uint8) if b[8] is None else b[8]
+                                    for b in batches])
+            draw_polygons(self, fb, ps, color, clip, attrs, idx, prov, edges)
+        elif kind == "triangles":
             pipeline.draw_triangles(fb, ps, color, clip, attrs, idx, prov)
         elif kind == "lines":
             pipeline.draw_lines_batch(fb, ps, color, clip, attrs, idx, prov)
         else:
             pipeline.draw_points_batch(fb, ps, color, clip, attrs, idx)
+
+    def _texture_fog_columns(self, ps, attrs, batches, v, groups):
+        """Append the columns texturing and fog read after the colour columns (4, or 8 with
+        two-sided lighting): s, t, q (already through the texture matrix), then the fog
+        coordinate |z_eye|. Colour columns stay flat-shaded under GL_FLAT, these do not."""
+        if not (self.texturing or self.fogging):
+            return attrs
+        ncol = attrs.shape[1]
+        cols = [attrs]
+        ps.i[S.I_SMOOTH_FROM] = ncol
+        if self.texturing:
+            tc = _stack(batches, 3, 4)
+            ps.i[S.I_TEX_COL] = ncol
+            cols.append(tc[:, [0, 1, 3]])
+        if self.fogging:
+            ps.i[S.I_FOG_COL] = ncol + (3 if self.texturing else 0)
+            z = np.empty((len(v), 1))
+            for a, b, _, mv in groups:
+                z[a:b, 0] = np.abs(v[a:b] @ mv[2])
+            cols.append(z)
+        return np.ascontiguousarray(np.concatenate(cols, axis=1))
+
+
+_IDENTITY = np.eye(4)
 
 
 def _stack(batches, field, width):

@@ -12,16 +12,19 @@ The polygon work is sweep-free (libGLU uses a sweep line; the result region is t
 2. merge exactly coincident vertices (libGLU merges only exact duplicates too), split every
    edge at the vertices lying on it and at every proper crossing (COMBINE creates each
    crossing vertex, with libGLU's weights), and sum the directed edge counts per segment;
-3. complete the segments into a triangulation of the convex hull (greedy: shortest
-   non-crossing segments first), so every face is a triangle;
-4. give each triangle the winding number of the contours at its centroid, keep the ones the
-   winding rule selects, and emit them (GL_TRIANGLES, counter-clockwise about the normal,
-   edge flags marking the region's boundary) or the boundary loops of the kept region
-   (GL_LINE_LOOP, region on the left) with GLU_TESS_BOUNDARY_ONLY.
-The work is O(n^2) to O(n^3) in the vertex count, written for the few dozen vertices of
-the classic programs' polygons. Floating-point crossings are not snapped: three edges
-meeting almost at one point may leave near-degenerate slivers, never overlaps of more
-than rounding size.
+3. give each segment the winding numbers on its two sides (exactly: the other segments'
+   winding at its midpoint plus its own count); with GLU_TESS_BOUNDARY_ONLY the segments
+   the rule keeps on one side only are traced into loops (GL_LINE_LOOP, region on the left,
+   so outer loops run counter-clockwise about the normal and holes clockwise);
+4. otherwise complete the segments into a triangulation of their convex hull (shortest
+   non-crossing segments first: nearest neighbours, then within the faces that are not
+   triangles yet), give each triangle the winding number at its centroid, keep the ones
+   the rule selects and emit them as GL_TRIANGLES, counter-clockwise about the normal,
+   with edge flags marking the region's boundary when an EDGE_FLAG callback is set.
+The work grows as O(n^2) in the vertex count (about 2 s for 900 vertices of overlapping
+triangles; libGLU's sweep is faster), written for the polygons of the classic programs.
+A rounded crossing vertex can leave pieces that cross again; those are split too, until
+no two segments cross.
 """
 import math
 
@@ -116,6 +119,7 @@ class GLUtesselator:
         self.normal = (0.0, 0.0, 0.0)
         self.polygon_data = None
         self.contours = []
+        self._contour_index = []
 
     # -- callbacks, the _DATA form first (libGLU's CALL_*_OR_*_DATA)
     def _has(self, which):
@@ -412,25 +416,32 @@ def _split_segments(b, counts):
     P = np.array(b.st)
     A, B = P[E[:, 0]], P[E[:, 1]]
     splits = [[] for _ in edges]
-    # Vertices lying inside a segment (T-junctions, collinear overlaps) split it.
-    o = _orient(A[:, None, 0], A[:, None, 1], B[:, None, 0], B[:, None, 1], P[None, :, 0], P[None, :, 1])
+    lo, hi = np.minimum(A, B), np.maximum(A, B)
+    # Vertices lying inside a segment (T-junctions, collinear overlaps) split it; only the
+    # vertices inside a segment's bounding box are tested.
+    es, vs = np.nonzero((P[None, :, 0] >= lo[:, None, 0]) & (P[None, :, 0] <= hi[:, None, 0]) &
+                        (P[None, :, 1] >= lo[:, None, 1]) & (P[None, :, 1] <= hi[:, None, 1]))
+    keep = (vs != E[es, 0]) & (vs != E[es, 1])   # a segment's own ends
+    es, vs = es[keep], vs[keep]
+    o = _orient(A[es, 0], A[es, 1], B[es, 0], B[es, 1], P[vs, 0], P[vs, 1])
     d = B - A
-    proj = (P[None, :, 0] - A[:, None, 0]) * d[:, None, 0] + (P[None, :, 1] - A[:, None, 1]) * d[:, None, 1]
-    len2 = np.sum(d * d, axis=1)[:, None]
+    proj = (P[vs, 0] - A[es, 0]) * d[es, 0] + (P[vs, 1] - A[es, 1]) * d[es, 1]
+    len2 = np.sum(d * d, axis=1)[es]
     on = (o == 0) & (proj > 0) & (proj < len2)
-    on[np.arange(len(E)), E[:, 0]] = False     # a segment's own ends (the dot product of an
-    on[np.arange(len(E)), E[:, 1]] = False     # end with itself may round past len2)
-    for e, v in zip(*np.nonzero(on)):
-        splits[e].append((proj[e, v] / len2[e, 0], int(v)))
-    # Proper crossings make new vertices through COMBINE.
-    o1 = _orient(A[:, None, 0], A[:, None, 1], B[:, None, 0], B[:, None, 1], A[None, :, 0], A[None, :, 1])
-    o2 = _orient(A[:, None, 0], A[:, None, 1], B[:, None, 0], B[:, None, 1], B[None, :, 0], B[None, :, 1])
-    cross = (o1 * o2 < 0)
-    cross &= cross.T
-    pairs = list(zip(*np.nonzero(np.triu(cross, 1))))
-    for e, f in pairs:
-        ta = o1[f, e] / (o1[f, e] - o2[f, e])     # position of the crossing along e
-        tb = o1[e, f] / (o1[e, f] - o2[e, f])     # ... and along f
+    for e, v, t in zip(es[on], vs[on], proj[on] / len2[on]):
+        splits[e].append((t, int(v)))
+    # Proper crossings make new vertices through COMBINE (tested where bounding boxes overlap).
+    es, fs = np.nonzero(np.triu((lo[:, None, 0] <= hi[None, :, 0]) & (lo[None, :, 0] <= hi[:, None, 0]) &
+                                (lo[:, None, 1] <= hi[None, :, 1]) & (lo[None, :, 1] <= hi[:, None, 1]), 1))
+    o1 = _orient(A[es, 0], A[es, 1], B[es, 0], B[es, 1], A[fs, 0], A[fs, 1])   # f's ends about e
+    o2 = _orient(A[es, 0], A[es, 1], B[es, 0], B[es, 1], B[fs, 0], B[fs, 1])
+    o3 = _orient(A[fs, 0], A[fs, 1], B[fs, 0], B[fs, 1], A[es, 0], A[es, 1])   # e's ends about f
+    o4 = _orient(A[fs, 0], A[fs, 1], B[fs, 0], B[fs, 1], B[es, 0], B[es, 1])
+    hit = (o1 * o2 < 0) & (o3 * o4 < 0)
+    pairs = list(zip(es[hit], fs[hit], o1[hit], o2[hit], o3[hit], o4[hit]))
+    for e, f, a1, a2, a3, a4 in pairs:
+        ta = a3 / (a3 - a4)     # position of the crossing along e
+        tb = a1 / (a1 - a2)     # ... and along f
         p = A[e] + ta * (B[e] - A[e])
         key = (float(p[0]), float(p[1]))
         j = b.index.get(key)
@@ -471,8 +482,6 @@ def _triangulate(P, segs):
     sa = [P[a] for a, _ in segs]
     sb = [P[c] for _, c in segs]
     have = set(segs)
-    ii, jj = np.triu_indices(len(verts), 1)
-    lens = np.sum((Q[ii] - Q[jj]) ** 2, axis=1)
     SA = np.array(sa).reshape(-1, 2)
     SB = np.array(sb).reshape(-1, 2)
     n_seg = len(SA)
@@ -483,6 +492,70 @@ def _triangulate(P, segs):
     for a, c in segs:
         adj[a].add(c)
         adj[c].add(a)
+    n = len(verts)
+    D = np.sum((Q[:, None, :] - Q[None, :, :]) ** 2, axis=2)
+    hull = _hull_area(Q)
+    state = {"n_seg": n_seg, "SA": SA, "SB": SB}
+    # Nearest neighbours first (a triangulation's edges are mostly short), then the pairs of
+    # vertices on faces that are not triangles yet, then (never needed so far) all pairs.
+    nb = np.argpartition(D, min(8, n - 1), axis=1)[:, :min(8, n - 1) + 1]
+    ii, jj = np.repeat(np.arange(n), nb.shape[1]), nb.reshape(-1)
+    stages = [(np.minimum(ii, jj), np.maximum(ii, jj))]
+    tris = []
+    n_have = len(have)
+    for stage in range(12):
+        ii, jj = stages[-1] if stage == 0 else stages.pop()
+        sel = ii != jj
+        pairs = np.unique(ii[sel] * n + jj[sel])
+        ii, jj = pairs // n, pairs % n
+        _greedy_pass(P, Q, vs, pos, ii, jj, D[ii, jj], have, adj, state)
+        tris, open_cycles = _faces(P, verts, adj)
+        if not open_cycles or (tris and abs(_tri_area(P, tris) - hull) <= 1e-9 * max(hull, 1e-300)):
+            break
+        added = len(have) != n_have
+        n_have = len(have)
+        if stage == 0 or added:
+            # Pairs within each face that is not a triangle yet.
+            groups = [np.array([pos[v] for v in set(c)]) for c in open_cycles]
+        else:
+            # No progress: a face with a hole (two cycles); pair all their vertices.
+            groups = [np.array(sorted({pos[v] for c in open_cycles for v in c}))]
+            if stage >= 10:
+                groups = [np.arange(n)]
+        pa, pc = [], []
+        for g in groups:
+            a, c = np.meshgrid(g, g, indexing="ij")
+            pa.append(a.reshape(-1))
+            pc.append(c.reshape(-1))
+        stages.append((np.concatenate(pa), np.concatenate(pc)))
+    return tris
+
+
+def _hull_area(Q):
+    """Area of the convex hull (Andrew's monotone chain)."""
+    pts = sorted(set(map(tuple, Q.tolist())))
+    if len(pts) < 3:
+        return 0.0
+
+    def half(seq):
+        h = []
+        for p in seq:
+            while len(h) >= 2 and _orient(*h[-2], *h[-1], *p) <= 0:
+                h.pop()
+            h.append(p)
+        return h
+    h = half(pts)[:-1] + half(pts[::-1])[:-1]
+    h = np.array(h)
+    return 0.5 * float(np.sum(h[:, 0] * np.roll(h[:, 1], -1) - h[:, 1] * np.roll(h[:, 0], -1)))
+
+
+def _tri_area(P, tris):
+    T = P[np.array(tris)]
+    return 0.5 * float(np.sum(_orient(T[:, 0, 0], T[:, 0, 1], T[:, 1, 0], T[:, 1, 1], T[:, 2, 0], T[:, 2, 1])))
+
+
+def _greedy_pass(P, Q, vs, pos, ii, jj, lens, have, adj, state):
+    n_seg, SA, SB = state["n_seg"], state["SA"], state["SB"]
     for k in np.argsort(lens, kind="stable"):
         a, c = int(vs[ii[k]]), int(vs[jj[k]])
         key = (a, c) if a < c else (c, a)
@@ -512,18 +585,39 @@ def _triangulate(P, segs):
         n_seg += 1
         adj[a].add(c)
         adj[c].add(a)
-    tris = []
+    state["n_seg"], state["SA"], state["SB"] = n_seg, SA, SB
+
+
+def _faces(P, verts, adj):
+    """Triangular faces of the planar graph, and the vertex cycles of faces that are not triangles."""
+    ring = {}
     for u in verts:
         nb = list(adj[u])
-        if len(nb) < 2:
-            continue
         ang = [math.atan2(P[v][1] - P[u][1], P[v][0] - P[u][0]) for v in nb]
-        ring = [nb[k] for k in np.argsort(ang)]
-        for v, w in zip(ring, ring[1:] + ring[:1]):
-            if u < v and u < w and w in adj[v] and \
-                    _orient(P[u][0], P[u][1], P[v][0], P[v][1], P[w][0], P[w][1]) > 0:
-                tris.append((u, v, w))
-    return tris
+        ring[u] = [nb[k] for k in np.argsort(ang)]
+    where = {u: {v: k for k, v in enumerate(r)} for u, r in ring.items()}
+    seen, tris, open_cycles = set(), [], []
+    for u in verts:
+        for v in ring[u]:
+            if (u, v) in seen:
+                continue
+            # Walk the face left of u -> v: at each vertex take the edge next clockwise
+            # from the way back.
+            cyc, a, b = [], u, v
+            while (a, b) not in seen:
+                seen.add((a, b))
+                cyc.append(a)
+                r = ring[b]
+                a, b = b, r[(where[b][a] - 1) % len(r)]
+            if len(cyc) == 3 and _orient(*P[cyc[0]], *P[cyc[1]], *P[cyc[2]]) > 0:
+                if cyc[0] == min(cyc):
+                    tris.append(tuple(cyc))
+                else:
+                    k = cyc.index(min(cyc))
+                    tris.append(tuple(cyc[k:] + cyc[:k]))
+            else:
+                open_cycles.append(cyc)
+    return tris, open_cycles
 
 
 def _winding(P, counts, pts):
@@ -557,13 +651,18 @@ def _segment_windings(P, counts):
         A, B = (a, b) if not turn else (np.stack([a[:, 1], -a[:, 0]], 1), np.stack([b[:, 1], -b[:, 0]], 1))
         for chunk in np.array_split(sel, max(1, len(sel) * len(keys) // 4_000_000 + 1)):
             m = 0.5 * (A[chunk] + B[chunk])
-            px, py = m[:, None, 0], m[:, None, 1]
-            left = _orient(A[None, :, 0], A[None, :, 1], B[None, :, 0], B[None, :, 1], px, py)
-            up = (A[None, :, 1] <= py) & (B[None, :, 1] > py) & (left > 0)
-            down = (B[None, :, 1] <= py) & (A[None, :, 1] > py) & (left < 0)
-            cross = up.astype(np.int64) - down.astype(np.int64)
-            cross[np.arange(len(chunk)), chunk] = 0
-            w0 = cross @ c
+            py = m[:, None, 1]
+            # Only segments spanning the ray's height and not wholly west of the point.
+            ms, ss = np.nonzero((np.minimum(A[:, 1], B[:, 1])[None, :] <= py) &
+                                (np.maximum(A[:, 1], B[:, 1])[None, :] > py) &
+                                (np.maximum(A[:, 0], B[:, 0])[None, :] >= m[:, None, 0]))
+            keep = ss != chunk[ms]
+            ms, ss = ms[keep], ss[keep]
+            left = _orient(A[ss, 0], A[ss, 1], B[ss, 0], B[ss, 1], m[ms, 0], m[ms, 1])
+            up = (A[ss, 1] <= m[ms, 1]) & (B[ss, 1] > m[ms, 1]) & (left > 0)
+            down = (B[ss, 1] <= m[ms, 1]) & (A[ss, 1] > m[ms, 1]) & (left < 0)
+            w0 = np.bincount(ms, weights=(up.astype(np.int64) - down) * c[ss],
+                             minlength=len(chunk)).round().astype(np.int64)
             rising = B[chunk, 1] > A[chunk, 1]
             # Rising: the left side lies west, its ray crosses the segment (+c); falling: the
             # right side lies west, its ray crosses it downwards (-c).

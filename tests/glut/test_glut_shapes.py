@@ -26,6 +26,9 @@ class Recorder:
         monkeypatch.setattr(_gl, "glNormal3f", self.set_normal)
         monkeypatch.setattr(_gl, "glTexCoord2f", lambda s, t: self.calls.append(("t", s, t)))
         monkeypatch.setattr(_gl, "glVertex3f", self.vertex)
+        # wire shapes set line mode inside glPushAttrib(GL_POLYGON_BIT)
+        for name in ("glPushAttrib", "glPopAttrib", "glPolygonMode"):
+            monkeypatch.setattr(_gl, name, (lambda n: lambda *a: self.calls.append((n,) + a))(name))
 
     def begin(self, mode):
         self.calls.append(("b", mode))

@@ -199,7 +199,10 @@ def signed_areas(tris):
     return (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
 
 
-CASES = {"convex": CONVEX, "concave": CONCAVE, "arrow": ARROW, "star": STAR, "star7": STAR7,
+CW_CONCAVE = [CONCAVE[0][::-1]]
+CW_UNION = [c[::-1] for c in UNION]
+
+CASES = {"cw_concave": CW_CONCAVE, "cw_union": CW_UNION, "convex": CONVEX, "concave": CONCAVE, "arrow": ARROW, "star": STAR, "star7": STAR7,
          "hole_cw": HOLE_CW, "hole_ccw": HOLE_CCW, "union": UNION, "dino_body": DINO_BODY}
 
 
@@ -215,8 +218,11 @@ def test_filled_coverage_matches_mesa(case, rule):
     if len(mt) == 0:
         assert len(ot) == 0
         return
-    # Counter-clockwise about the computed normal, as Mesa's.
-    assert (signed_areas(mt) > 0).all() and (signed_areas(ot) > 0).all()
+    # Counter-clockwise about the computed normal, as Mesa's (the normal is +z here unless
+    # the contours wind clockwise in total).
+    sign = np.sign(sum(signed_areas(np.array([[c[0], c[k], c[k + 1]] for k in range(1, len(c) - 1)], float)).sum()
+                       for c in CASES[case]))
+    assert (signed_areas(mt) * sign > 0).all() and (signed_areas(ot) * sign > 0).all()
     # Same total area (the region, whatever the triangulation; crossing vertices carry libGLU's
     # GLfloat weights, so they agree to float32 precision).
     assert abs(signed_areas(mt).sum() - signed_areas(ot).sum()) < 1e-6 * abs(signed_areas(mt).sum())
@@ -468,3 +474,41 @@ def test_combine_and_data_callbacks_match_mesa():
     # The same calls apart from how triangles are grouped into primitives.
     key = lambda log: (sorted(e for e in log if e[0] == "vertex"), {e for e in log if e[0] != "vertex"})
     assert key(ours) == key(mesa)
+
+
+def sphere_silhouette_tris(n_lat=8, n_lon=12, cx=31.7, cy=23.3, r=17.1, tilt=0.4):
+    """The projected triangles of a tilted sphere, each made counter-clockwise: what shadowfun.c
+    unites (NONZERO) into a silhouette. Many shared edges and vertices."""
+    def at(i, j):
+        th, ph = math.pi * i / n_lat, 2 * math.pi * j / n_lon
+        x, y, z = math.sin(th) * math.cos(ph), math.sin(th) * math.sin(ph), math.cos(th)
+        y = y * math.cos(tilt) - z * math.sin(tilt)
+        return (round(cx + r * x, 6), round(cy + r * y, 6), 0.0)
+    out = []
+    for i in range(n_lat):
+        for j in range(n_lon):
+            a, b, c, d = at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)
+            for tri in ([a, b, d], [b, c, d]):
+                ar = (tri[1][0] - tri[0][0]) * (tri[2][1] - tri[0][1]) - (tri[1][1] - tri[0][1]) * (tri[2][0] - tri[0][0])
+                if ar != 0:
+                    out.append(tri if ar > 0 else tri[::-1])
+    return out
+
+
+RANDOM_TRIS = [[tuple(p) + (0.0,) for p in np.random.default_rng(k).uniform(4, 60, (3, 2)).round(3)]
+               for k in range(15)]
+
+
+@requires_mesa
+@pytest.mark.parametrize("rule", ["GLU_TESS_WINDING_NONZERO", "GLU_TESS_WINDING_ODD"])
+@pytest.mark.parametrize("case", ["sphere", "random_tris"])
+def test_many_contours_match_mesa(case, rule):
+    contours = sphere_silhouette_tris() if case == "sphere" else RANDOM_TRIS
+    GLU, glemu = glu_modules()
+    mesa, ours = Run(GLU, contours, rule, boundary=True), Run(glemu, contours, rule, boundary=True)
+    assert_same_loops(mesa.loops(), ours.loops())
+    mesa, ours = Run(GLU, contours, rule), Run(glemu, contours, rule)
+    if case == "sphere" and rule == "GLU_TESS_WINDING_ODD":
+        assert_same_coverage(mesa.triangles(), ours.triangles(), empty=True)  # every point covered twice
+    else:
+        assert_same_coverage(mesa.triangles(), ours.triangles())

@@ -1,0 +1,247 @@
+"""glFeedbackBuffer, glRenderMode, glPassThrough (spec 5.3), with PyOpenGL's conventions.
+
+In GL_FEEDBACK mode nothing is rasterized: GLState.flush hands each batch to
+`feedback_batch`, which runs core/feedback.py's clipping, projection and culling and
+appends the tokens and vertex values (float32, as the C buffer holds them).
+
+PyOpenGL's calling convention, mirrored here (OpenGL/GL/pointers.py):
+- glFeedbackBuffer(size, type, buffer=None) returns the buffer it fills: the one passed
+  (a numpy float32 array or a ctypes float array), or a new float32 array of `size`.
+- glRenderMode(new) returns the previous mode's result. Leaving GL_FEEDBACK, PyOpenGL
+  parses the buffer (OpenGL.GL.feedback.parseFeedback) into records: (token, Vertex) for
+  points, bitmaps and pixel rectangles, (token, Vertex, Vertex) for lines,
+  (GL_POLYGON_TOKEN, Vertex, ...) for polygons, (GL_PASS_THROUGH_TOKEN, value); a Vertex
+  has .vertex, .color and .texture. On overflow it raises GLError(GL_STACK_OVERFLOW). The
+  buffer itself holds the raw values either way (written up to its size on overflow).
+  With set_raise_errors(False) (C semantics) glRenderMode returns the C result instead:
+  the number of values written, or -1 on overflow.
+"""
+import ctypes
+
+import numpy as np
+
+from core import feedback as F
+
+from . import enums as E
+from ._call import Fail, check_enum, gl_call
+from .errors import GLError, raise_errors
+from .state import transform
+
+# Values per vertex (position, colour, texture) for each type (spec table 5.2).
+_VERTEX_LAYOUT = {E.GL_2D: (2, False, False), E.GL_3D: (3, False, False),
+                  E.GL_3D_COLOR: (3, True, False), E.GL_3D_COLOR_TEXTURE: (3, True, True),
+                  E.GL_4D_COLOR_TEXTURE: (4, True, True)}
+
+
+class FeedbackState:
+    """The feedback buffer, its type and the values produced since glRenderMode(GL_FEEDBACK)."""
+
+    def __init__(self):
+        self.buffer = None      # float32 view of the user's memory
+        self.owner = None       # what glFeedbackBuffer returned
+        self.size = 0
+        self.type = E.GL_2D
+        self.chunks = []        # float32 arrays of tokens and values, in order
+        self.count = 0
+
+
+def _fb(st):
+    f = getattr(st, "feedback", None)
+    if f is None:
+        f = st.feedback = FeedbackState()
+    return f
+
+
+def _as_float32_view(buffer, size):
+    if isinstance(buffer, np.ndarray):
+        if buffer.dtype != np.float32 or not buffer.flags.c_contiguous:
+            raise TypeError("glFeedbackBuffer needs a contiguous float32 array")
+        return buffer.reshape(-1)
+    if isinstance(buffer, ctypes.Array):
+        return np.frombuffer(buffer, np.float32)
+    return np.frombuffer(memoryview(buffer).cast("B"), np.float32)
+
+
+@gl_call(kind="read", immediate=True)
+def glFeedbackBuffer(st, size, type, buffer=None):
+    check_enum(type, _VERTEX_LAYOUT)
+    if size < 0:
+        raise Fail(E.GL_INVALID_VALUE)
+    if st.render_mode == E.GL_FEEDBACK:
+        raise Fail(E.GL_INVALID_OPERATION)
+    f = _fb(st)
+    if buffer is None:
+        buffer = np.zeros(size, np.float32)
+    view = _as_float32_view(buffer, size)
+    f.buffer, f.owner, f.size, f.type = view, buffer, int(size), type
+    return buffer
+
+
+@gl_call(kind="read", immediate=True)
+def glRenderMode(st, mode):
+    check_enum(mode, (E.GL_RENDER, E.GL_FEEDBACK, E.GL_SELECT))
+    if mode == E.GL_SELECT:
+        raise Fail(E.GL_INVALID_OPERATION)   # selection is not implemented (yet)
+    f = _fb(st)
+    if mode == E.GL_FEEDBACK and f.buffer is None:
+        raise Fail(E.GL_INVALID_OPERATION)
+    old = st.render_mode
+    result = 0
+    if old == E.GL_FEEDBACK:
+        result = _finish(f)
+    st.render_mode = mode
+    f.chunks, f.count = [], 0
+    if old != E.GL_FEEDBACK or not raise_errors():
+        return result
+    if result < 0:
+        raise GLError(E.GL_STACK_OVERFLOW, "glRenderMode", (mode,))
+    return parse_feedback(f.buffer, result, f.type)
+
+
+def _finish(f):
+    """Copy the values into the user's buffer; the value count, or -1 if they overflowed it."""
+    values = np.concatenate(f.chunks) if f.chunks else np.zeros(0, np.float32)
+    n = min(len(values), f.size)
+    f.buffer[:n] = values[:n]
+    return len(values) if len(values) <= f.size else -1
+
+
+@gl_call(kind="read")
+def glPassThrough(st, token):
+    if st.render_mode == E.GL_FEEDBACK:
+        _append(_fb(st), np.array([E.GL_PASS_THROUGH_TOKEN, token], np.float32))
+
+
+def _append(f, values):
+    f.chunks.append(values)
+    f.count += len(values)
+
+
+class Vertex:
+    """One feedback vertex, as PyOpenGL's OpenGL.GL.feedback.Vertex."""
+    __slots__ = ("vertex", "color", "texture")
+
+    def __init__(self, vertex, color=None, texture=None):
+        self.vertex, self.color, self.texture = vertex, color, texture
+
+
+def parse_feedback(buffer, count, type):
+    """Records of the first `count` values, as PyOpenGL's parseFeedback builds them."""
+    npos, has_color, has_tex = _VERTEX_LAYOUT[type]
+    vsize = npos + 4 * has_color + 4 * has_tex
+
+    def vertex(i):
+        col = buffer[i + npos:i + npos + 4] if has_color else None
+        tex = buffer[i + npos + 4:i + vsize] if has_tex else None
+        return Vertex(buffer[i:i + npos], col, tex), i + vsize
+
+    out, i = [], 0
+    single = (E.GL_POINT_TOKEN, E.GL_BITMAP_TOKEN, E.GL_DRAW_PIXEL_TOKEN, E.GL_COPY_PIXEL_TOKEN)
+    while i < count:
+        token = int(buffer[i])
+        i += 1
+        if token in single:
+            v, i = vertex(i)
+            out.append((token, v))
+        elif token in (E.GL_LINE_TOKEN, E.GL_LINE_RESET_TOKEN):
+            a, i = vertex(i)
+            b, i = vertex(i)
+            out.append((token, a, b))
+        elif token == E.GL_PASS_THROUGH_TOKEN:
+            out.append((token, buffer[i]))
+            i += 1
+        elif token == E.GL_POLYGON_TOKEN:
+            n = int(buffer[i])
+            i += 1
+            rec = [token]
+            for _ in range(n):
+                v, i = vertex(i)
+                rec.append(v)
+            out.append(tuple(rec))
+        else:
+            raise ValueError(f"Unrecognised token {token!r} in feedback stream")
+    return out
+
+
+# --- batches (called by GLState.flush) ------------------------------------------------------
+def feedback_batch(st, ps, kind, clip, attrs, idx, prov, texcoords):
+    """Append the feedback of one flushed batch: core state ps (user clip planes filled in),
+    clip-space positions, lit colours (4 or 8 columns), texture coordinates (n, 4) already
+    through the texture matrix."""
+    f = _fb(st)
+    if f.count > f.size:
+        return   # overflowed already: nothing more can be stored
+    ncol = attrs.shape[1]
+    a = np.ascontiguousarray(np.concatenate([attrs, texcoords], axis=1), np.float64)
+    clip = np.ascontiguousarray(clip, np.float64)
+    idx = np.ascontiguousarray(idx, np.int64)
+    prov = np.ascontiguousarray(prov, np.int64)
+    if kind == "triangles":
+        counts, verts = F.feedback_triangles(clip, a, ncol, idx.reshape(-1, 3), prov, ps.i, ps.f)
+        keep = np.flatnonzero(counts)
+        counts = counts[keep]
+        rows = (keep[:, None] * F.MAX_CLIP_VERTS + np.arange(F.MAX_CLIP_VERTS)).reshape(-1)
+        rows = rows[(np.arange(F.MAX_CLIP_VERTS)[None, :] < counts[:, None]).reshape(-1)]
+        values = _records(f.type, E.GL_POLYGON_TOKEN, verts[rows], counts, with_count=True)
+    elif kind == "lines":
+        segs = idx.reshape(-1, 2)
+        keep, verts = F.feedback_lines(clip, a, ncol, segs, prov, ps.i, ps.f)
+        # The stipple counter resets where a new glBegin starts (GL_LINES: every segment):
+        # there a segment does not begin at the previous segment's end vertex.
+        reset = np.ones(len(segs), bool)
+        reset[1:] = segs[1:, 0] != segs[:-1, 1]
+        k = np.flatnonzero(keep)
+        tokens = np.where(reset[k], E.GL_LINE_RESET_TOKEN, E.GL_LINE_TOKEN)
+        rows = (2 * k[:, None] + np.arange(2)).reshape(-1)
+        values = _records(f.type, tokens, verts[rows], np.full(len(k), 2, np.int64))
+    else:
+        keep, verts = F.feedback_points(clip, a, ncol, idx.reshape(-1), ps.i, ps.f)
+        k = np.flatnonzero(keep)
+        values = _records(f.type, E.GL_POINT_TOKEN, verts[k], np.ones(len(k), np.int64))
+    _append(f, values)
+
+
+def feedback_pixels(st, token):
+    """glBitmap, glDrawPixels, glCopyPixels in feedback mode: the token and the raster
+    position's vertex (window x, y, z, clip w, raster colour), when the position is valid.
+
+    glemu keeps no texture coordinates with the raster position: the current ones (through
+    the texture matrix) stand in for them."""
+    if not st.raster_valid:
+        return
+    f = _fb(st)
+    tex = transform(np.array([st.texcoord], np.float64), st.stacks[E.GL_TEXTURE][-1])
+    row = np.concatenate([np.asarray(st.raster_pos, np.float64), np.asarray(st.raster_color, np.float64),
+                          tex[0]])[None, :]
+    _append(f, _records(f.type, token, row, np.ones(1, np.int64)))
+
+
+def _vertex_values(type, verts):
+    """(n, vsize) values of vertex rows (x y z w r g b a s t r q) for a feedback type."""
+    npos, has_color, has_tex = _VERTEX_LAYOUT[type]
+    cols = list(range(npos)) + ([4, 5, 6, 7] if has_color else []) + ([8, 9, 10, 11] if has_tex else [])
+    return verts[:, cols]
+
+
+def _records(type, tokens, verts, counts, with_count=False):
+    """Token (one or per record), optional vertex count, then each record's vertices."""
+    if len(counts) == 0:
+        return np.zeros(0, np.float32)
+    vals = _vertex_values(type, verts).astype(np.float32)
+    vsize = vals.shape[1]
+    head = 2 if with_count else 1
+    lengths = head + counts * vsize
+    starts = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(np.int64)
+    out = np.empty(int(lengths.sum()), np.float32)
+    out[starts] = tokens
+    if with_count:
+        out[starts + 1] = counts
+    # Each vertex's first value: its record's start + header + its rank in the record.
+    rec = np.repeat(np.arange(len(counts)), counts)
+    rank = np.arange(len(rec)) - np.repeat(np.cumsum(counts) - counts, counts)
+    first = starts[rec] + head + rank * vsize
+    out[(first[:, None] + np.arange(vsize)).reshape(-1)] = vals.reshape(-1)
+    return out
+
+
+__all__ = ["glFeedbackBuffer", "glRenderMode", "glPassThrough"]

@@ -1,0 +1,558 @@
+"""Texture objects and 2D texturing: glGenTextures, glBindTexture, glDeleteTextures,
+glIsTexture, glTexImage2D, glTexSubImage2D, glCopyTexImage2D, glTexParameter*, glTexEnv*,
+glGetTexParameter*, gluBuild2DMipmaps.
+
+Images are unpacked with glemu/pixels.py's unpacking (the glPixelStore unpack state and
+the pixel transfer operations), reduced to the internal format's base format and stored
+as 8-bit values (as Mesa stores unsized and 8-bit formats), in float32 RGBA. The bound
+texture reaches the kernels packed by `pack_texture` (core/texture.py describes the
+layout); a texture that is not complete (GL 1.1 3.8.9) leaves texturing off.
+"""
+import numpy as np
+
+from core import texture as T
+
+from . import enums as E
+from ._call import Fail, check_enum, gl_call
+from .pixels import (_FORMAT_COMPONENTS, _TYPES, _color_transfer, _compiled, _state_now, _to_rgba, _to_unit,
+                     _unpack)
+
+MAX_TEXTURE_SIZE = 2048
+MAX_LEVEL = 11
+# Internal formats -> base formats (GL 1.1 table 3.15); 1..4 are GL 1.0's component counts.
+BASE_FORMATS = {
+    1: T.BASE_LUMINANCE, 2: T.BASE_LUMINANCE_ALPHA, 3: T.BASE_RGB, 4: T.BASE_RGBA,
+    E.GL_ALPHA: T.BASE_ALPHA, E.GL_ALPHA8: T.BASE_ALPHA, E.GL_LUMINANCE: T.BASE_LUMINANCE,
+    E.GL_LUMINANCE8: T.BASE_LUMINANCE, E.GL_LUMINANCE_ALPHA: T.BASE_LUMINANCE_ALPHA,
+    E.GL_LUMINANCE8_ALPHA8: T.BASE_LUMINANCE_ALPHA, E.GL_INTENSITY: T.BASE_INTENSITY,
+    E.GL_INTENSITY8: T.BASE_INTENSITY, E.GL_RGB: T.BASE_RGB, E.GL_RGB8: T.BASE_RGB,
+    E.GL_RGBA: T.BASE_RGBA, E.GL_RGBA8: T.BASE_RGBA}
+_IMAGE_FORMATS = (E.GL_RGB, E.GL_RGBA, E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA, E.GL_ALPHA, E.GL_RED,
+                  E.GL_GREEN, E.GL_BLUE, E.GL_BGR, E.GL_BGRA)
+FILTERS = {E.GL_NEAREST: T.NEAREST, E.GL_LINEAR: T.LINEAR,
+           E.GL_NEAREST_MIPMAP_NEAREST: T.NEAREST_MIPMAP_NEAREST,
+           E.GL_LINEAR_MIPMAP_NEAREST: T.LINEAR_MIPMAP_NEAREST,
+           E.GL_NEAREST_MIPMAP_LINEAR: T.NEAREST_MIPMAP_LINEAR,
+           E.GL_LINEAR_MIPMAP_LINEAR: T.LINEAR_MIPMAP_LINEAR}
+MAG_FILTERS = {E.GL_NEAREST: T.NEAREST, E.GL_LINEAR: T.LINEAR}
+WRAPS = {E.GL_REPEAT: T.REPEAT, E.GL_CLAMP: T.CLAMP, E.GL_CLAMP_TO_EDGE: T.CLAMP_TO_EDGE}
+ENV_MODES = {E.GL_MODULATE: T.MODULATE, E.GL_DECAL: T.DECAL, E.GL_REPLACE: T.REPLACE, E.GL_BLEND: T.BLEND}
+
+
+class TextureObject:
+    def __init__(self):
+        self.levels = {}          # level -> (h, w, 4) float32
+        self.internal_format = 1
+        self.base = T.BASE_LUMINANCE
+        self.min_filter = E.GL_NEAREST_MIPMAP_LINEAR
+        self.mag_filter = E.GL_LINEAR
+        self.wrap_s = self.wrap_t = E.GL_REPEAT
+        self.border_color = (0.0, 0.0, 0.0, 0.0)
+        self._packed = None
+
+    def touched(self):
+        self._packed = None
+
+    def complete_levels(self):
+        """The levels sampling uses, or None when the texture is not complete."""
+        base = self.levels.get(0)
+        if base is None or base.shape[0] == 0 or base.shape[1] == 0:
+            return None
+        if self.min_filter in (E.GL_NEAREST, E.GL_LINEAR):
+            return [base]
+        out = [base]
+        h, w = base.shape[:2]
+        while h > 1 or w > 1:
+            h, w = max(h // 2, 1), max(w // 2, 1)
+            lev = self.levels.get(len(out))
+            if lev is None or lev.shape[:2] != (h, w) or self.level_base.get(len(out)) != self.base:
+                return None
+            out.append(lev)
+        return out
+
+    def pack(self):
+        """(tex, levels) arrays for core/texture.py, or None when incomplete."""
+        if self._packed is None:
+            lv = self.complete_levels()
+            if lv is None:
+                self._packed = False
+            else:
+                sizes = [a.shape[0] * a.shape[1] for a in lv]
+                offs = np.cumsum([0] + sizes[:-1])
+                table = np.array([(o, a.shape[1], a.shape[0]) for o, a in zip(offs, lv)], np.int64)
+                tex = np.concatenate([a.reshape(-1) for a in lv]).astype(np.float32)
+                self._packed = (tex, table)
+        return self._packed or None
+
+
+def texture_state(st):
+    """The per-context texture state, created on first use."""
+    ts = getattr(st, "_texture", None)
+    if ts is None:
+        ts = st._texture = TextureState()
+    return ts
+
+
+class TextureState:
+    def __init__(self):
+        self.objects = {0: _new_object()}
+        self.bound = 0
+        self.env_mode = E.GL_MODULATE
+        self.env_color = (0.0, 0.0, 0.0, 0.0)
+
+    def current(self):
+        return self.objects[self.bound]
+
+
+def _new_object():
+    o = TextureObject()
+    o.level_base = {}
+    o.level_format = {}
+    return o
+
+
+def apply_pipeline_state(st, ps):
+    """Fill core's texture slots of ps from the GL state (called by _build_pipeline_state)."""
+    from core import state as S
+    ts = texture_state(st)
+    i, f = ps.i, ps.f
+    f[S.F_TEX_ENV_COLOR:S.F_TEX_ENV_COLOR + 4] = ts.env_color
+    if not st.enabled[E.GL_TEXTURE_2D]:
+        return False
+    obj = ts.current()
+    packed = obj.pack()
+    if packed is None:
+        return False
+    ps.tex, ps.tex_levels = packed
+    i[S.I_TEXTURE] = 1
+    i[S.I_TEX_BASE] = obj.base
+    i[S.I_TEX_MIN_FILTER] = FILTERS[obj.min_filter]
+    i[S.I_TEX_MAG_FILTER] = MAG_FILTERS[obj.mag_filter]
+    i[S.I_TEX_WRAP_S] = WRAPS[obj.wrap_s]
+    i[S.I_TEX_WRAP_T] = WRAPS[obj.wrap_t]
+    i[S.I_TEX_ENV_MODE] = ENV_MODES[ts.env_mode]
+    i[S.I_TEX_LEVELS] = len(packed[1])
+    f[S.F_TEX_BORDER:S.F_TEX_BORDER + 4] = obj.border_color
+    return True
+
+
+# --- texture objects ------------------------------------------------------------------------
+@gl_call(immediate=True)
+def glGenTextures(st, n):
+    if n < 0:
+        raise Fail(E.GL_INVALID_VALUE)
+    ts = texture_state(st)
+    names = []
+    k = 1
+    while len(names) < n:
+        if k not in ts.objects and k not in getattr(ts, "reserved", set()):
+            names.append(k)
+        k += 1
+    ts.reserved = getattr(ts, "reserved", set()) | set(names)
+    if n == 1:
+        return names[0]
+    return np.array(names, np.uint32)
+
+
+@gl_call()
+def glBindTexture(st, target, texture):
+    check_enum(target, (E.GL_TEXTURE_2D, E.GL_TEXTURE_1D))
+    if target != E.GL_TEXTURE_2D:
+        return      # 1D textures are not implemented: recorded nowhere
+    ts = texture_state(st)
+    texture = int(texture)
+    if texture not in ts.objects:
+        ts.objects[texture] = _new_object()
+    ts.bound = texture
+
+
+@gl_call(immediate=True)
+def glDeleteTextures(st, *args):
+    textures = args[-1]
+    if len(args) == 2:
+        n = int(args[0])
+        if n < 0:
+            raise Fail(E.GL_INVALID_VALUE)
+        textures = np.atleast_1d(textures)[:n]
+    ts = texture_state(st)
+    for t in np.atleast_1d(np.asarray(textures, np.int64)):
+        t = int(t)
+        if t == 0:
+            continue
+        ts.objects.pop(t, None)
+        getattr(ts, "reserved", set()).discard(t)
+        if ts.bound == t:
+            ts.bound = 0     # deleting the bound texture binds 0 (3.8.12)
+
+
+@gl_call(kind="read", immediate=True)
+def glIsTexture(st, texture):
+    t = int(texture)
+    return t != 0 and t in texture_state(st).objects
+
+
+# --- images --------------------------------------------------------------------------------
+def _power_of_two(n):
+    return n > 0 and n & (n - 1) == 0
+
+
+def _image_rgba(st, width, height, format, type, pixels):
+    """The client image as float64 RGBA after unpacking and pixel transfer, or None."""
+    if format not in _IMAGE_FORMATS or type not in _TYPES or width <= 0 or height <= 0 or pixels is None:
+        return None
+    img = _unpack(st, int(width), int(height), _FORMAT_COMPONENTS[format], type, pixels)
+    return _color_transfer(st, _to_rgba(_to_unit(img, type), format))
+
+
+def _to_base(rgba, base):
+    """RGBA reduced to the base format's components (table 3.15), stored as 8-bit values and
+    expanded back to RGBA: luminance and intensity take R; missing alpha is 1."""
+    q = np.rint(np.clip(rgba, 0.0, 1.0) * 255.0) / 255.0
+    out = np.empty(q.shape, np.float32)
+    if base == T.BASE_ALPHA:
+        out[..., :3] = 0.0
+        out[..., 3] = q[..., 3]
+    elif base in (T.BASE_LUMINANCE, T.BASE_LUMINANCE_ALPHA, T.BASE_INTENSITY):
+        out[..., :3] = q[..., :1]
+        out[..., 3] = {T.BASE_LUMINANCE: 1.0, T.BASE_LUMINANCE_ALPHA: q[..., 3],
+                       T.BASE_INTENSITY: q[..., 0]}[base]
+    else:
+        out[...] = q
+        if base == T.BASE_RGB:
+            out[..., 3] = 1.0
+    return out
+
+
+def _check_image(target, level, internalformat, width, height, border, format, type):
+    if target != E.GL_TEXTURE_2D:
+        raise Fail(E.GL_INVALID_ENUM)
+    if format is not None:
+        check_enum(format, _IMAGE_FORMATS)
+        check_enum(type, _TYPES)
+    if internalformat not in BASE_FORMATS:
+        raise Fail(E.GL_INVALID_VALUE)
+    if level < 0 or level > MAX_LEVEL or border not in (0, 1):
+        raise Fail(E.GL_INVALID_VALUE)
+    if border == 1:
+        raise Fail(E.GL_INVALID_VALUE)     # texture borders are not implemented
+    if not (width == 0 or _power_of_two(width)) or not (height == 0 or _power_of_two(height)):
+        raise Fail(E.GL_INVALID_VALUE)     # GL 1.1: 2^n + 2 * border
+    if width > MAX_TEXTURE_SIZE or height > MAX_TEXTURE_SIZE:
+        raise Fail(E.GL_INVALID_VALUE)
+
+
+def glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels):
+    """The image is unpacked at the call (a display list keeps it as compiled, 5.4)."""
+    st = _state_now()
+    rgba = None
+    if st is not None:
+        rgba = _image_rgba(st, width, height, format, type, pixels)
+    return _glTexImage2D(target, level, internalformat, width, height, border, format, type, rgba)
+
+
+def _glTexImage2D(st, target, level, internalformat, width, height, border, format, type, rgba):
+    _check_image(target, level, internalformat, width, height, border, format, type)
+    obj = texture_state(st).current()
+    base = BASE_FORMATS[internalformat]
+    if rgba is None:
+        rgba = np.zeros((int(height), int(width), 4))   # a NULL image: contents undefined
+    if level == 0:
+        obj.internal_format = internalformat
+        obj.base = base
+    obj.levels[level] = _to_base(rgba, base)
+    obj.level_base[level] = base
+    obj.level_format[level] = internalformat
+    obj.touched()
+
+
+_glTexImage2D = _compiled(_glTexImage2D, "state")
+
+
+def glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type, pixels):
+    st = _state_now()
+    rgba = None
+    if st is not None:
+        rgba = _image_rgba(st, width, height, format, type, pixels)
+    return _glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type, rgba)
+
+
+def _glTexSubImage2D(st, target, level, xoffset, yoffset, width, height, format, type, rgba):
+    if target != E.GL_TEXTURE_2D:
+        raise Fail(E.GL_INVALID_ENUM)
+    check_enum(format, _IMAGE_FORMATS)
+    check_enum(type, _TYPES)
+    obj = texture_state(st).current()
+    img = obj.levels.get(level)
+    if img is None:
+        raise Fail(E.GL_INVALID_OPERATION)
+    h, w = img.shape[:2]
+    if width < 0 or height < 0 or xoffset < 0 or yoffset < 0 or xoffset + width > w or yoffset + height > h:
+        raise Fail(E.GL_INVALID_VALUE)
+    if rgba is None or width == 0 or height == 0:
+        return
+    img = img.copy()
+    img[yoffset:yoffset + height, xoffset:xoffset + width] = _to_base(rgba, obj.level_base[level])
+    obj.levels[level] = img
+    obj.touched()
+
+
+_glTexSubImage2D = _compiled(_glTexSubImage2D, "state")
+
+
+@gl_call(kind="read")
+def glCopyTexImage2D(st, target, level, internalformat, x, y, width, height, border):
+    """The image is read from the read buffer as glCopyPixels reads it (pixel transfer applies)."""
+    _check_image(target, level, internalformat, width, height, border, None, None)
+    buf = st.read_color_buffer()
+    fb = st.ctx.fb
+    rgba = np.zeros((int(height), int(width), 4))
+    rgba[..., 3] = 1.0
+    x0, y0 = max(int(x), 0), max(int(y), 0)
+    x1, y1 = min(int(x) + int(width), fb.width), min(int(y) + int(height), fb.height)
+    if x0 < x1 and y0 < y1:
+        part = buf[y0:y1, x0:x1].astype(np.float64) / 255.0
+        rgba[y0 - int(y):y1 - int(y), x0 - int(x):x1 - int(x), :part.shape[2]] = part
+        if fb.alpha_bits == 0:
+            rgba[..., 3] = 1.0
+    rgba = _color_transfer(st, rgba)
+    st.changed()
+    obj = texture_state(st).current()
+    base = BASE_FORMATS[internalformat]
+    if level == 0:
+        obj.internal_format = internalformat
+        obj.base = base
+    obj.levels[level] = _to_base(rgba, base)
+    obj.level_base[level] = base
+    obj.level_format[level] = internalformat
+    obj.touched()
+
+
+# --- parameters ----------------------------------------------------------------------------
+def _set_param(st, target, pname, values):
+    if target != E.GL_TEXTURE_2D:
+        raise Fail(E.GL_INVALID_ENUM)
+    obj = texture_state(st).current()
+    if pname == E.GL_TEXTURE_BORDER_COLOR:
+        obj.border_color = tuple(min(max(float(c), 0.0), 1.0) for c in values[:4])
+        obj.touched()
+        return
+    v = int(values[0])
+    table = {E.GL_TEXTURE_MIN_FILTER: FILTERS, E.GL_TEXTURE_MAG_FILTER: MAG_FILTERS,
+             E.GL_TEXTURE_WRAP_S: WRAPS, E.GL_TEXTURE_WRAP_T: WRAPS}
+    check_enum(pname, table)
+    check_enum(v, table[pname])
+    attr = {E.GL_TEXTURE_MIN_FILTER: "min_filter", E.GL_TEXTURE_MAG_FILTER: "mag_filter",
+            E.GL_TEXTURE_WRAP_S: "wrap_s", E.GL_TEXTURE_WRAP_T: "wrap_t"}[pname]
+    setattr(obj, attr, v)
+    obj.touched()
+
+
+@gl_call()
+def glTexParameteri(st, target, pname, param):
+    if pname == E.GL_TEXTURE_BORDER_COLOR:
+        raise Fail(E.GL_INVALID_ENUM)
+    _set_param(st, target, pname, (param,))
+
+
+glTexParameterf = glTexParameteri
+
+
+@gl_call()
+def glTexParameterfv(st, target, pname, params):
+    _set_param(st, target, pname, np.atleast_1d(np.asarray(params, np.float64)))
+
+
+@gl_call()
+def glTexParameteriv(st, target, pname, params):
+    v = np.atleast_1d(np.asarray(params, np.float64))
+    if pname == E.GL_TEXTURE_BORDER_COLOR:
+        v = v / 2147483647.0       # integer colours map [-2^31, 2^31 - 1] to [-1, 1]
+    _set_param(st, target, pname, v)
+
+
+@gl_call(kind="read", immediate=True)
+def glGetTexParameteriv(st, target, pname):
+    return _get_param(st, target, pname, True)
+
+
+@gl_call(kind="read", immediate=True)
+def glGetTexParameterfv(st, target, pname):
+    return _get_param(st, target, pname, False)
+
+
+def _get_param(st, target, pname, as_int):
+    if target != E.GL_TEXTURE_2D:
+        raise Fail(E.GL_INVALID_ENUM)
+    obj = texture_state(st).current()
+    if pname == E.GL_TEXTURE_BORDER_COLOR:
+        v = np.array(obj.border_color)
+        return (np.rint(v * 2147483647.0).astype(np.int64) if as_int else v)
+    attr = {E.GL_TEXTURE_MIN_FILTER: "min_filter", E.GL_TEXTURE_MAG_FILTER: "mag_filter",
+            E.GL_TEXTURE_WRAP_S: "wrap_s", E.GL_TEXTURE_WRAP_T: "wrap_t"}
+    check_enum(pname, attr)
+    v = getattr(obj, attr[pname])
+    return v if as_int else float(v)
+
+
+@gl_call(kind="read", immediate=True)
+def glGetTexLevelParameteriv(st, target, level, pname):
+    """Width, height, internal format and border of one level (0 for a level never given)."""
+    if target != E.GL_TEXTURE_2D:
+        raise Fail(E.GL_INVALID_ENUM)
+    if level < 0 or level > MAX_LEVEL:
+        raise Fail(E.GL_INVALID_VALUE)
+    obj = texture_state(st).current()
+    img = obj.levels.get(level)
+    if pname == E.GL_TEXTURE_WIDTH:
+        return 0 if img is None else img.shape[1]
+    if pname == E.GL_TEXTURE_HEIGHT:
+        return 0 if img is None else img.shape[0]
+    if pname == E.GL_TEXTURE_INTERNAL_FORMAT:
+        return obj.level_format.get(level, 1)
+    if pname == E.GL_TEXTURE_BORDER:
+        return 0
+    raise Fail(E.GL_INVALID_ENUM)
+
+
+# --- environment ---------------------------------------------------------------------------
+def _set_env(st, target, pname, values):
+    if target != E.GL_TEXTURE_ENV:
+        raise Fail(E.GL_INVALID_ENUM)
+    ts = texture_state(st)
+    if pname == E.GL_TEXTURE_ENV_MODE:
+        ts.env_mode = check_enum(int(values[0]), ENV_MODES)
+    elif pname == E.GL_TEXTURE_ENV_COLOR:
+        ts.env_color = tuple(min(max(float(c), 0.0), 1.0) for c in values[:4])
+    else:
+        raise Fail(E.GL_INVALID_ENUM)
+
+
+@gl_call()
+def glTexEnvi(st, target, pname, param):
+    if pname == E.GL_TEXTURE_ENV_COLOR:
+        raise Fail(E.GL_INVALID_ENUM)
+    _set_env(st, target, pname, (param,))
+
+
+glTexEnvf = glTexEnvi
+
+
+@gl_call()
+def glTexEnvfv(st, target, pname, params):
+    _set_env(st, target, pname, np.atleast_1d(np.asarray(params, np.float64)))
+
+
+@gl_call()
+def glTexEnviv(st, target, pname, params):
+    v = np.atleast_1d(np.asarray(params, np.float64))
+    if pname == E.GL_TEXTURE_ENV_COLOR:
+        v = v / 2147483647.0
+    _set_env(st, target, pname, v)
+
+
+@gl_call(kind="read", immediate=True)
+def glGetTexEnviv(st, target, pname):
+    ts = texture_state(st)
+    if target != E.GL_TEXTURE_ENV:
+        raise Fail(E.GL_INVALID_ENUM)
+    if pname == E.GL_TEXTURE_ENV_MODE:
+        return ts.env_mode
+    if pname == E.GL_TEXTURE_ENV_COLOR:
+        return np.rint(np.array(ts.env_color) * 2147483647.0).astype(np.int64)
+    raise Fail(E.GL_INVALID_ENUM)
+
+
+@gl_call(kind="read", immediate=True)
+def glGetTexEnvfv(st, target, pname):
+    ts = texture_state(st)
+    if target != E.GL_TEXTURE_ENV:
+        raise Fail(E.GL_INVALID_ENUM)
+    if pname == E.GL_TEXTURE_ENV_MODE:
+        return float(ts.env_mode)
+    if pname == E.GL_TEXTURE_ENV_COLOR:
+        return np.array(ts.env_color)
+    raise Fail(E.GL_INVALID_ENUM)
+
+
+__all__ = [n for n in dir() if n.startswith("gl") and not n.startswith("glu")]
+
+
+# --- gluBuild2DMipmaps ---------------------------------------------------------------------
+def _nearest_power(value):
+    """libGLU's nearestPower: halve until 1 or 3; 3 rounds up (6 -> 8, 5 -> 4)."""
+    i = 1
+    while True:
+        if value == 1:
+            return i
+        if value == 3:
+            return i * 4
+        value >>= 1
+        i *= 2
+
+
+def _box_scale(img, w, h):
+    """Area-weighted box filter of img (h0, w0, c) float to (h, w, c) (each output pixel is
+    the mean of the input area it covers), as gluScaleImage when shrinking."""
+    h0, w0 = img.shape[:2]
+
+    def weights(n0, n):
+        m = np.zeros((n, n0))
+        step = n0 / n
+        for k in range(n):
+            a, b = k * step, (k + 1) * step
+            for i in range(int(np.floor(a)), min(int(np.ceil(b)), n0)):
+                m[k, i] = min(b, i + 1) - max(a, i)
+        return m / m.sum(axis=1, keepdims=True)
+    return np.einsum("yi,ixc,zx->yzc", weights(h0, h), img, weights(w0, w))
+
+
+def _halve(img, integer):
+    """libGLU halveImage: 2x2 means ((a + b + c + d + 2) / 4 in integers); a 1-pixel-wide or
+    -high image halves along its long side ((a + b) / 2, truncated)."""
+    h, w = img.shape[:2]
+    if h > 1 and w > 1:
+        s = img[0::2, 0::2] + img[0::2, 1::2] + img[1::2, 0::2] + img[1::2, 1::2]
+        return (s + 2) // 4 if integer else s / 4
+    s = img[:, 0::2] + img[:, 1::2] if h == 1 else img[0::2] + img[1::2]
+    return s // 2 if integer else s / 2
+
+
+def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data):
+    """All levels down to 1x1 from the image scaled to power-of-two sizes (libGLU's
+    closestFit without the proxy checks), each halved from the previous one."""
+    from . import context
+    from .queries import glPixelStorei
+    st = _state_now()
+    if width < 1 or height < 1:
+        return 100901    # GLU_INVALID_VALUE
+    if format not in _IMAGE_FORMATS or type not in _TYPES:
+        return 100900    # GLU_INVALID_ENUM
+    comps = _FORMAT_COMPONENTS[format]
+    img = _unpack(st, int(width), int(height), comps, type, data)
+    integer = type == E.GL_UNSIGNED_BYTE
+    work = img.astype(np.int64 if integer else np.float64)
+    w2 = min(_nearest_power(int(width)), MAX_TEXTURE_SIZE)
+    h2 = min(_nearest_power(int(height)), MAX_TEXTURE_SIZE)
+    if (w2, h2) != (width, height):
+        scaled = _box_scale(work.astype(np.float64), w2, h2)
+        work = np.floor(scaled + 0.5).astype(np.int64) if integer else scaled
+    dtype = np.uint8 if integer else np.float32
+    saved = dict(st.pixel_store)
+    # libGLU uploads its own buffers with the default unpack state (alignment 1).
+    for p, v in ((E.GL_UNPACK_ALIGNMENT, 1), (E.GL_UNPACK_ROW_LENGTH, 0), (E.GL_UNPACK_SKIP_ROWS, 0),
+                 (E.GL_UNPACK_SKIP_PIXELS, 0), (E.GL_UNPACK_SWAP_BYTES, 0)):
+        st.pixel_store[p] = v
+    try:
+        level = 0
+        while True:
+            h, w = work.shape[:2]
+            glTexImage2D(target, level, internalFormat, w, h, 0, format,
+                         E.GL_UNSIGNED_BYTE if integer else E.GL_FLOAT, work.astype(dtype).tobytes())
+            if w == 1 and h == 1:
+                break
+            work = _halve(work, integer)
+            level += 1
+    finally:
+        st.pixel_store.clear()
+        st.pixel_store.update(saved)
+    return 0

@@ -1,0 +1,59 @@
+"""glEdgeFlag / glEdgeFlagv (GL 1.5, 2.6.2): a vertex flagged FALSE starts no boundary
+edge of an independent triangle, quad or polygon in line mode (and is not drawn in point
+mode); strips and fans ignore the flags. The flag is current state, queryable."""
+from glemu import *  # noqa: F401,F403
+
+from glhelpers import new_ctx, pixel_space, read_rgba
+
+W, H = 16, 16
+SQUARE = ((2.3, 2.3), (13.3, 2.3), (13.3, 13.3), (2.3, 13.3))
+
+
+def _polygon(mode, flags):
+    glBegin(mode)
+    for v, f in zip(SQUARE, flags):
+        glEdgeFlag(f)
+        glVertex2f(*v)
+    glEnd()
+    glEdgeFlag(GL_TRUE)
+    return read_rgba()[..., 0] > 0
+
+
+def test_default_and_query():
+    new_ctx(W, H)
+    assert glGetBooleanv(GL_EDGE_FLAG)
+    glEdgeFlag(GL_FALSE)
+    assert not glGetBooleanv(GL_EDGE_FLAG)
+    glEdgeFlagv([GL_TRUE])
+    assert glGetBooleanv(GL_EDGE_FLAG)
+
+
+def test_false_flag_removes_its_edge():
+    new_ctx(W, H)
+    pixel_space()
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)
+    full = _polygon(GL_POLYGON, (True,) * 4)
+    glClear(GL_COLOR_BUFFER_BIT)
+    cut = _polygon(GL_POLYGON, (True, False, True, True))   # edge 1 -> 2: the right side
+    assert full[5:11, 13].all() and not cut[5:11, 13].any()
+    assert (cut[5:11, 2] == full[5:11, 2]).all()
+
+
+def test_quads_and_points():
+    new_ctx(W, H)
+    pixel_space()
+    glPolygonMode(GL_FRONT_AND_BACK, GL_POINT)
+    lit = _polygon(GL_QUADS, (True, True, False, True))
+    assert lit.sum() == 3 and not lit[13, 13]
+
+
+def test_strips_ignore_flags():
+    new_ctx(W, H)
+    pixel_space()
+    glPolygonMode(GL_FRONT_AND_BACK, GL_POINT)
+    glBegin(GL_TRIANGLE_FAN)
+    for v in SQUARE:
+        glEdgeFlag(GL_FALSE)
+        glVertex2f(*v)
+    glEnd()
+    assert (read_rgba()[..., 0] > 0).sum() == 4

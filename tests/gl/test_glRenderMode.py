@@ -1,0 +1,264 @@
+"""glRenderMode(GL_RENDER | GL_FEEDBACK) and glPassThrough (spec 5.3).
+
+Return value, PyOpenGL's convention (OpenGL/GL/pointers.py): leaving GL_FEEDBACK gives
+the buffer parsed into records (OpenGL.GL.feedback.parseFeedback's shapes) and raises
+GLError(GL_STACK_OVERFLOW) when the values did not fit; the buffer returned by
+glFeedbackBuffer holds the raw values. With C semantics (set_raise_errors(False)) the
+call returns what C's does: the number of values, or -1 on overflow. Entering a mode
+from GL_RENDER returns 0.
+
+In feedback mode nothing is rasterized; primitives come back clipped to the view volume,
+culled, in window coordinates, in the order they were drawn.
+"""
+import numpy as np
+import pytest
+
+import glemu
+from glemu import *  # noqa: F401,F403
+
+from glhelpers import c_errors, error_of, new_ctx, pixel_space, read_rgba
+
+W = H = 16
+
+
+def feedback(draw, type=GL_3D, size=256):
+    """The raw value stream of draw() in C semantics (count-returning glRenderMode)."""
+    fb = glFeedbackBuffer(size, type)
+    assert glRenderMode(GL_FEEDBACK) == 0
+    assert glGetIntegerv(GL_RENDER_MODE) == GL_FEEDBACK
+    draw()
+    with c_errors():
+        n = glRenderMode(GL_RENDER)
+    assert glGetIntegerv(GL_RENDER_MODE) == GL_RENDER
+    return n, fb
+
+
+def tri(mode, *vs):
+    def draw():
+        glBegin(mode)
+        for v in vs:
+            glVertex3f(*v)
+        glEnd()
+    return draw
+
+
+@pytest.fixture
+def px():
+    new_ctx(W, H)
+    pixel_space()
+
+
+def test_initial_mode_is_render(px):
+    assert glGetIntegerv(GL_RENDER_MODE) == GL_RENDER
+    assert glRenderMode(GL_RENDER) == 0
+
+
+def test_feedback_without_buffer_is_invalid_operation(px):
+    assert error_of(glRenderMode, GL_FEEDBACK) == GL_INVALID_OPERATION
+    assert glGetIntegerv(GL_RENDER_MODE) == GL_RENDER
+
+
+def test_bad_mode_is_invalid_enum(px):
+    assert error_of(glRenderMode, GL_POINTS) == GL_INVALID_ENUM
+
+
+def test_between_begin_and_end_is_invalid_operation(px):
+    glFeedbackBuffer(16, GL_3D)
+    with c_errors():
+        glBegin(GL_TRIANGLES)
+        glRenderMode(GL_FEEDBACK)
+        glEnd()
+        assert glGetError() == GL_INVALID_OPERATION
+    assert glGetIntegerv(GL_RENDER_MODE) == GL_RENDER
+
+
+def test_nothing_is_rasterized(px):
+    glClearColor(0, 0, 0, 0)
+    glClear(GL_COLOR_BUFFER_BIT)
+    n, fb = feedback(tri(GL_TRIANGLES, (0, 0, 0), (16, 0, 0), (0, 16, 0)))
+    assert n == 11
+    assert not read_rgba().any()
+    # Back in GL_RENDER the same triangle draws.
+    tri(GL_TRIANGLES, (0, 0, 0), (16, 0, 0), (0, 16, 0))()
+    assert read_rgba().any()
+
+
+def test_triangle_tokens_and_window_coordinates(px):
+    n, fb = feedback(tri(GL_TRIANGLES, (1, 2, 0.5), (9, 2, 0.5), (1, 12, -1)))
+    assert n == 11
+    assert list(fb[:11]) == [GL_POLYGON_TOKEN, 3, 1, 2, 0.75, 9, 2, 0.75, 1, 12, 0.0]
+
+
+def test_clipped_triangle_is_one_polygon(px):
+    # x = 24 lies outside the 16-pixel view volume: the triangle is cut at x = 16 into a
+    # quadrilateral, returned as one POLYGON_TOKEN with 4 vertices (spec: the clipped polygon).
+    n, fb = feedback(tri(GL_TRIANGLES, (0, 0, 0), (24, 0, 0), (0, 8, 0)))
+    assert n == 2 + 4 * 3
+    assert fb[0] == GL_POLYGON_TOKEN and fb[1] == 4
+    xy = fb[2:14].reshape(4, 3)[:, :2]
+    np.testing.assert_allclose(xy, [[0, 0], [16, 0], [16, 8 / 3], [0, 8]], atol=1e-5)
+
+
+def test_culled_triangles_are_left_out(px):
+    glEnable(GL_CULL_FACE)
+    ccw = [(0, 0, 0), (8, 0, 0), (0, 8, 0)]
+    cw = [ccw[0], ccw[2], ccw[1]]
+    n, fb = feedback(tri(GL_TRIANGLES, *cw, *ccw))
+    assert n == 11 and list(fb[2:11]) == [0, 0, 0.5, 8, 0, 0.5, 0, 8, 0.5]
+    glCullFace(GL_FRONT)
+    n, fb = feedback(tri(GL_TRIANGLES, *cw, *ccw))
+    assert n == 11 and list(fb[2:11]) == [0, 0, 0.5, 0, 8, 0.5, 8, 0, 0.5]
+
+
+def test_points_outside_are_discarded(px):
+    n, fb = feedback(tri(GL_POINTS, (3, 4, 0), (20, 4, 0), (5, 6, 0)), GL_2D)
+    assert n == 6 and list(fb[:6]) == [GL_POINT_TOKEN, 3, 4, GL_POINT_TOKEN, 5, 6]
+
+
+def test_line_reset_token_starts_each_strip(px):
+    # The stipple counter resets at each GL_LINES segment and at the start of a strip or
+    # loop (spec 3.4.2), which is where GL_LINE_RESET_TOKEN goes (spec 5.3). Mesa 22 writes
+    # GL_LINE_TOKEN everywhere; the spec wins.
+    def draw():
+        tri(GL_LINE_STRIP, (1, 1, 0), (5, 1, 0), (5, 5, 0))()
+        tri(GL_LINES, (1, 1, 0), (5, 1, 0), (5, 5, 0), (1, 5, 0))()
+        tri(GL_LINE_LOOP, (1, 1, 0), (5, 1, 0), (5, 5, 0))()
+    n, fb = feedback(draw, GL_2D)
+    assert n == 7 * 5
+    tokens = list(fb[0:n:5])
+    R, L = GL_LINE_RESET_TOKEN, GL_LINE_TOKEN
+    assert tokens == [R, L, R, R, R, L, L]
+    assert list(fb[30:35]) == [L, 5, 5, 1, 1]   # the loop's closing segment
+
+
+def test_clipped_line_keeps_its_inside_part(px):
+    n, fb = feedback(tri(GL_LINES, (4, 4, 0), (24, 4, 0)), GL_2D)
+    assert n == 5 and list(fb[:5]) == [GL_LINE_RESET_TOKEN, 4, 4, 16, 4]
+
+
+def test_flat_shading_reports_provoking_colour(px):
+    # Flat shading happens before clipping (spec 2.14.7), so every vertex reports the
+    # provoking (last) vertex's colour. Mesa 22 reports each vertex's own colour.
+    glShadeModel(GL_FLAT)
+
+    def draw():
+        glBegin(GL_TRIANGLES)
+        for c, v in (((1, 0, 0), (0, 0)), ((0, 1, 0), (8, 0)), ((0, 0, 1), (0, 8))):
+            glColor3f(*c)
+            glVertex2f(*v)
+        glEnd()
+    n, fb = feedback(draw, GL_3D_COLOR)
+    assert n == 2 + 3 * 7
+    cols = fb[2:23].reshape(3, 7)[:, 3:]
+    assert np.all(cols == [0, 0, 1, 1])
+
+
+def test_lit_colours(px):
+    glEnable(GL_LIGHTING)
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, (0.5, 0.25, 0.0, 1.0))
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, (1.0, 1.0, 1.0, 1.0))
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, (0.0, 0.0, 0.0, 1.0))
+    n, fb = feedback(tri(GL_POINTS, (3, 3, 0)), GL_3D_COLOR)
+    np.testing.assert_allclose(fb[4:8], [0.5, 0.25, 0.0, 1.0], atol=1e-6)
+
+
+def test_pass_through_keeps_drawing_order(px):
+    def draw():
+        glPassThrough(1.0)
+        tri(GL_POINTS, (3, 4, 0))()
+        glPassThrough(2.5)
+    n, fb = feedback(draw, GL_2D)
+    assert list(fb[:n]) == [GL_PASS_THROUGH_TOKEN, 1.0, GL_POINT_TOKEN, 3, 4, GL_PASS_THROUGH_TOKEN, 2.5]
+
+
+def test_pass_through_ignored_in_render_mode(px):
+    glPassThrough(1.0)
+    n, fb = feedback(lambda: None)
+    assert n == 0
+
+
+def test_display_list_in_feedback_mode(px):
+    glNewList(1, GL_COMPILE)
+    tri(GL_POINTS, (3, 4, 0))()
+    glPassThrough(9.0)
+    glEndList()
+    n, fb = feedback(lambda: glCallList(1), GL_2D)
+    assert list(fb[:n]) == [GL_POINT_TOKEN, 3, 4, GL_PASS_THROUGH_TOKEN, 9.0]
+
+
+def test_overflow_returns_minus_one_and_fills_the_buffer(px):
+    draw = tri(GL_POINTS, (1, 1, 0), (2, 2, 0), (3, 3, 0))
+    n, fb = feedback(draw, GL_2D, size=7)
+    assert n == -1
+    assert list(fb) == [GL_POINT_TOKEN, 1, 1, GL_POINT_TOKEN, 2, 2, GL_POINT_TOKEN]
+    n, fb = feedback(draw, GL_2D, size=9)   # exactly full is not an overflow
+    assert n == 9
+
+
+def test_overflow_raises_stack_overflow_in_pyopengl_mode(px):
+    glFeedbackBuffer(4, GL_2D)
+    glRenderMode(GL_FEEDBACK)
+    tri(GL_POINTS, (1, 1, 0), (2, 2, 0))()
+    with pytest.raises(glemu.GLError) as info:
+        glRenderMode(GL_RENDER)
+    assert info.value.err == GL_STACK_OVERFLOW
+    assert glGetIntegerv(GL_RENDER_MODE) == GL_RENDER
+
+
+def test_records_as_pyopengl_parses_them(px):
+    fb = glFeedbackBuffer(256, GL_3D_COLOR_TEXTURE)
+    glRenderMode(GL_FEEDBACK)
+    glColor4f(0.5, 0.25, 1.0, 1.0)
+    glTexCoord2f(0.5, 0.75)
+    tri(GL_POINTS, (1, 2, 0))()
+    tri(GL_LINES, (1, 2, 0), (3, 4, 0))()
+    tri(GL_TRIANGLES, (0, 0, 0), (4, 0, 0), (0, 4, 0))()
+    glPassThrough(5.0)
+    records = glRenderMode(GL_RENDER)
+    assert [r[0] for r in records] == [GL_POINT_TOKEN, GL_LINE_RESET_TOKEN, GL_POLYGON_TOKEN,
+                                       GL_PASS_THROUGH_TOKEN]
+    assert [len(r) for r in records] == [2, 3, 4, 2]
+    p = records[0][1]
+    assert list(p.vertex) == [1, 2, 0.5]
+    assert list(p.color) == [0.5, 0.25, 1.0, 1.0]
+    assert list(p.texture) == [0.5, 0.75, 0.0, 1.0]
+    assert [list(v.vertex[:2]) for v in records[2][1:]] == [[0, 0], [4, 0], [0, 4]]
+    assert records[3][1] == 5.0
+    assert fb[0] == GL_POINT_TOKEN   # the raw values are in the buffer too
+
+
+def test_texture_matrix_applies(px):
+    glMatrixMode(GL_TEXTURE)
+    glTranslatef(0.25, 0.0, 0.0)
+    glMatrixMode(GL_MODELVIEW)
+    glTexCoord2f(0.5, 0.5)
+    n, fb = feedback(tri(GL_POINTS, (1, 2, 0)), GL_3D_COLOR_TEXTURE)
+    assert list(fb[8:12]) == [0.75, 0.5, 0.0, 1.0]
+
+
+def test_entering_feedback_resets_the_stream(px):
+    n, fb = feedback(tri(GL_POINTS, (1, 2, 0)), GL_2D)
+    assert n == 3
+    n, fb = feedback(tri(GL_POINTS, (5, 6, 0)), GL_2D)
+    assert n == 3 and list(fb[:3]) == [GL_POINT_TOKEN, 5, 6]
+
+
+def test_pixel_operations_give_tokens_and_draw_nothing(px):
+    glClearColor(0, 0, 0, 0)
+    glClear(GL_COLOR_BUFFER_BIT)
+    glRasterPos2f(2, 3)
+
+    def draw():
+        glBitmap(8, 1, 0, 0, 4, 1, np.full(1, 0xFF, np.uint8))
+        glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, np.full(16, 255, np.uint8))
+        glCopyPixels(0, 0, 4, 4, GL_COLOR)
+    n, fb = feedback(draw, GL_2D)
+    # glBitmap reports the raster position before it moves it by (4, 1).
+    assert list(fb[:n]) == [GL_BITMAP_TOKEN, 2, 3, GL_DRAW_PIXEL_TOKEN, 6, 4, GL_COPY_PIXEL_TOKEN, 6, 4]
+    assert not read_rgba().any()
+
+
+def test_invalid_raster_position_gives_no_pixel_token(px):
+    glRasterPos2f(40, 3)   # outside the 16x16 view volume
+    n, fb = feedback(lambda: glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, np.zeros(4, np.uint8)), GL_2D)
+    assert n == 0

@@ -1,0 +1,303 @@
+"""Feedback token streams against Mesa: the same calls in GL_FEEDBACK mode on both.
+
+Both runs use a 64x48 window, the default viewport and the raw C convention for the
+result (the value count, -1 on overflow): on OSMesa PyOpenGL's high-level glRenderMode
+fails while parsing (it asks for the platform's current context through ctypes.voidp),
+so Mesa is called through OpenGL.raw, and glemu with set_raise_errors(False).
+
+Tolerances: Mesa computes the viewport transform and clipping in float32, glemu in
+float64 and then rounds to the float32 buffer, so window x, y (up to 64 pixels) differ
+by a few float32 steps (2^-18 at 64) and depth by a few steps of 2^-24: positions are
+compared within 1e-4, depth and colours within 1e-6. A misplaced vertex is off by far
+more.
+
+Where the spec leaves the choice open or Mesa departs from it, the tests compare what
+is fixed and say why:
+- GL_LINE_RESET_TOKEN: the spec ties it to stipple resets (each GL_LINES segment, the
+  first segment of a strip or loop); Mesa 22 writes GL_LINE_TOKEN throughout. Tokens are
+  compared with the two merged; tests/gl/test_glRenderMode.py checks the placement.
+- Quads, polygons and clipped polygons: how they are cut into triangles is the
+  implementation's (Mesa splits a quad along 1-3 for feedback and fans clipped polygons
+  around a vertex of its choice, once with a degenerate triangle; glemu keeps its
+  rasterizer's 0-2 split and reports a clipped triangle as one polygon, as spec 5.3
+  describes). These are compared as regions: the same total area, the same distinct
+  vertices, the same colours at them.
+"""
+import ctypes
+
+import numpy as np
+import pytest
+
+from oracle import requires_mesa
+
+W, H = 64, 48
+POINT, LINE, POLYGON, PASS, RESET = 0x0701, 0x0702, 0x0703, 0x0700, 0x0707
+SIZES = {0x0600: 2, 0x0601: 3, 0x0602: 7, 0x0603: 11, 0x0604: 12}   # values per vertex
+
+
+def mesa_feedback(scene, type, size):
+    from OpenGL import GL, arrays, osmesa
+    from OpenGL.raw.GL.VERSION import GL_1_0 as raw
+    from oracle import _mesa_namespace
+    ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
+    buf = arrays.GLubyteArray.zeros((H, W, 4))
+    assert osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, W, H)
+    try:
+        fb = (ctypes.c_float * size)()
+        raw.glFeedbackBuffer(size, type, fb)
+        raw.glRenderMode(GL.GL_FEEDBACK)
+        scene(_mesa_namespace())
+        n = raw.glRenderMode(GL.GL_RENDER)
+        return n, np.frombuffer(fb, np.float32).copy()
+    finally:
+        osmesa.OSMesaDestroyContext(ctx)
+
+
+def glemu_feedback(scene, type, size):
+    import glemu
+    from glemu import context
+    c = context.create_context(W, H, alpha_bits=8, depth_bits=24, stencil_bits=8)
+    context.make_current(c)
+    try:
+        fb = glemu.glFeedbackBuffer(size, type)
+        glemu.glRenderMode(glemu.GL_FEEDBACK)
+        scene(glemu)
+        glemu.set_raise_errors(False)
+        n = glemu.glRenderMode(glemu.GL_RENDER)
+        assert glemu.glGetError() == glemu.GL_NO_ERROR
+        return n, fb.copy()
+    finally:
+        glemu.set_raise_errors(True)
+        context.make_current(None)
+
+
+def parse(values, n, type):
+    """[(token, (k, vsize) vertices or pass-through value)] of the first n values."""
+    vs = SIZES[type]
+    out, i = [], 0
+    while i < n:
+        t = int(values[i])
+        i += 1
+        if t == PASS:
+            out.append((t, values[i]))
+            i += 1
+            continue
+        k = {POINT: 1, LINE: 2, RESET: 2}.get(t)
+        if t == POLYGON:
+            k = int(values[i])
+            i += 1
+        assert k is not None, f"unknown token {t}"
+        out.append((LINE if t == RESET else t, values[i:i + k * vs].reshape(k, vs).astype(np.float64)))
+        i += k * vs
+    assert i == n
+    return out
+
+
+def assert_vertices_close(ours, mesa, type):
+    assert ours.shape == mesa.shape
+    np.testing.assert_allclose(ours[:, :2], mesa[:, :2], rtol=0, atol=1e-4)
+    np.testing.assert_allclose(ours[:, 2:], mesa[:, 2:], rtol=0, atol=1e-6)
+
+
+def run_both(scene, type=0x0603, size=4096):
+    from oracle import mesa_available
+    if not mesa_available():
+        pytest.skip("Mesa OSMesa (libosmesa6) and PyOpenGL are needed for reference runs")
+    return mesa_feedback(scene, type, size), glemu_feedback(scene, type, size)
+
+
+def compare_streams(scene, type=0x0603):
+    (nm, vm), (ng, vg) = run_both(scene, type)
+    assert nm > 0, "Mesa gave no feedback: the scene is wrong"
+    assert ng == nm, f"value count: glemu {ng}, Mesa {nm}"
+    rm, rg = parse(vm, nm, type), parse(vg, ng, type)
+    assert [r[0] for r in rg] == [r[0] for r in rm]
+    for a, b in zip(rg, rm):
+        if a[0] == PASS:
+            assert a[1] == b[1]
+        else:
+            assert_vertices_close(a[1], b[1], type)
+
+
+def _area(poly):
+    x, y = poly[:, 0], poly[:, 1]
+    return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+
+
+def compare_regions(scene, type=0x0603):
+    (nm, vm), (ng, vg) = run_both(scene, type)
+    assert nm > 0
+    rm, rg = parse(vm, nm, type), parse(vg, ng, type)
+    assert {r[0] for r in rm} == {r[0] for r in rg} == {POLYGON}
+    am = sum(_area(r[1]) for r in rm)
+    ag = sum(_area(r[1]) for r in rg)
+    assert abs(am - ag) < 1e-3, f"area: glemu {ag}, Mesa {am}"
+
+    def distinct(recs):
+        v = np.concatenate([r[1] for r in recs])
+        return np.unique(np.round(v, 3), axis=0)
+    dm, dg = distinct(rm), distinct(rg)
+    assert dm.shape == dg.shape, f"distinct vertices: glemu {len(dg)}, Mesa {len(dm)}"
+    assert_vertices_close(dg, dm, type)
+
+
+def prim(mode, verts, colors=None):
+    def scene(g):
+        g.glBegin(getattr(g, mode))
+        for k, v in enumerate(verts):
+            if colors is not None:
+                g.glColor4f(*colors[k % len(colors)])
+            g.glTexCoord2f(v[0] * 0.5 + 0.5, v[1] * 0.25)
+            g.glVertex3f(*v)
+        g.glEnd()
+    return scene
+
+
+RGB = [(1, 0, 0, 1), (0, 1, 0, 0.5), (0, 0, 1, 1), (1, 1, 0, 0.25)]
+FAN = [(0, 0, 0.1), (0.6, -0.2, 0.2), (0.7, 0.5, 0.3), (0.1, 0.8, -0.4), (-0.5, 0.4, 0.0)]
+STREAMS = {
+    "points": prim("GL_POINTS", FAN, RGB),
+    "points_clipped": prim("GL_POINTS", [(0, 0, 0), (1.5, 0, 0), (0, 0, 1.5), (0.9, -0.9, 0.9)], RGB),
+    "lines": prim("GL_LINES", FAN[:4], RGB),
+    "line_strip": prim("GL_LINE_STRIP", FAN, RGB),
+    "line_loop": prim("GL_LINE_LOOP", FAN, RGB),
+    "lines_clipped": prim("GL_LINE_STRIP", [(0, 0, 0), (2, 0.5, 0), (0.5, -3, 0.5), (0.2, 0.2, 3)], RGB),
+    "triangles": prim("GL_TRIANGLES", FAN[:3] + [FAN[0], FAN[3], FAN[4]], RGB),
+    "triangle_strip": prim("GL_TRIANGLE_STRIP", FAN, RGB),
+    "triangle_fan": prim("GL_TRIANGLE_FAN", FAN, RGB),
+    # Wholly outside: nothing, then the point after it.
+    "triangle_outside": lambda g: (prim("GL_TRIANGLES", [(1.2, 0, 0), (2, 0, 0), (1.5, 1, 0)], RGB)(g),
+                                   prim("GL_POINTS", FAN[:1], RGB)(g)),
+}
+
+
+@requires_mesa
+@pytest.mark.parametrize("name", list(STREAMS))
+def test_stream_equals_mesa(name):
+    compare_streams(STREAMS[name])
+
+
+@requires_mesa
+@pytest.mark.parametrize("type", [0x0600, 0x0601, 0x0602, 0x0603, 0x0604],
+                         ids=["2D", "3D", "3D_COLOR", "3D_COLOR_TEXTURE", "4D_COLOR_TEXTURE"])
+def test_types_equal_mesa(type):
+    def scene(g):
+        g.glMatrixMode(g.GL_PROJECTION)
+        g.glFrustum(-1, 1, -1, 1, 1, 10)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        g.glTranslatef(0.1, -0.2, -3)
+        g.glRotatef(30, 1, 1, 0)
+        prim("GL_TRIANGLE_STRIP", FAN, RGB)(g)
+        prim("GL_POINTS", FAN, RGB)(g)
+        prim("GL_LINE_STRIP", FAN, RGB)(g)
+    compare_streams(scene, type)
+
+
+@requires_mesa
+@pytest.mark.parametrize("cull", ["GL_BACK", "GL_FRONT"])
+@pytest.mark.parametrize("front", ["GL_CCW", "GL_CW"])
+def test_culling_equals_mesa(cull, front):
+    def scene(g):
+        g.glEnable(g.GL_CULL_FACE)
+        g.glCullFace(getattr(g, cull))
+        g.glFrontFace(getattr(g, front))
+        prim("GL_TRIANGLE_STRIP", FAN, RGB)(g)   # its triangles alternate in winding on screen
+        prim("GL_TRIANGLES", [FAN[0], FAN[2], FAN[1], FAN[0], FAN[1], FAN[2]], RGB)(g)
+    compare_streams(scene)
+
+
+@requires_mesa
+def test_lit_equals_mesa():
+    def scene(g):
+        g.glEnable(g.GL_LIGHTING)
+        g.glEnable(g.GL_LIGHT0)
+        g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (0.3, 0.5, 1.0, 0.0))
+        g.glMaterialfv(g.GL_FRONT_AND_BACK, g.GL_DIFFUSE, (0.8, 0.6, 0.2, 1.0))
+        g.glNormal3f(0.2, 0.1, 0.97)
+        prim("GL_TRIANGLE_FAN", FAN)(g)
+    compare_streams(scene, 0x0602)
+
+
+@requires_mesa
+def test_pass_through_equals_mesa():
+    def scene(g):
+        g.glPassThrough(1.0)
+        prim("GL_POINTS", FAN[:2], RGB)(g)
+        g.glPassThrough(-2.5)
+        prim("GL_TRIANGLES", FAN[:3], RGB)(g)
+        g.glPassThrough(3.0)
+    compare_streams(scene)
+
+
+REGIONS = {
+    "quads": prim("GL_QUADS", [(-0.5, -0.5, 0), (0.5, -0.4, 0.2), (0.6, 0.5, 0.4), (-0.4, 0.6, -0.2)], RGB),
+    "quad_strip": prim("GL_QUAD_STRIP", [(-0.5, -0.5, 0), (0.5, -0.5, 0), (-0.4, 0, 0.2), (0.4, 0.1, 0.2),
+                                         (-0.5, 0.6, 0.4), (0.5, 0.5, 0.4)], RGB),
+    "polygon": prim("GL_POLYGON", FAN, RGB),
+    "triangle_clipped_x": prim("GL_TRIANGLES", [(0, 0, 0), (2, 0, 0), (0, 0.5, 0)], RGB),
+    "triangle_clipped_corner": prim("GL_TRIANGLES", [(0, 0, 0), (2, 0, 0), (0, 2, 0)], RGB),
+    "triangle_clipped_near": prim("GL_TRIANGLES", [(0, 0, -2), (0.5, 0, 0), (0, 0.5, 0)], RGB),
+    "polygon_clipped": prim("GL_POLYGON", [(0, 0, 0), (2, 0, 0), (2, 0.5, 0), (0, 0.5, 0)], RGB),
+}
+
+
+@requires_mesa
+@pytest.mark.parametrize("name", list(REGIONS))
+def test_region_equals_mesa(name):
+    compare_regions(REGIONS[name])
+
+
+@requires_mesa
+@pytest.mark.parametrize("size", [0, 5, 12, 13])
+def test_overflow_equals_mesa(size):
+    # Two points of 3D (4 values each) and a pass-through (2): 10 values.
+    def scene(g):
+        prim("GL_POINTS", FAN[:2], RGB)(g)
+        g.glPassThrough(7.0)
+    (nm, vm), (ng, vg) = run_both(scene, 0x0601, size=max(size, 1))
+    want = 10 if size >= 10 else -1
+    assert nm == want and ng == want
+
+
+@requires_mesa
+@pytest.mark.parametrize("type", [0x0601, 0x0602, 0x0604], ids=["3D", "3D_COLOR", "4D_COLOR_TEXTURE"])
+def test_pixel_tokens_equal_mesa(type):
+    # glBitmap reports the raster position before its move; all three leave the buffers alone.
+    def scene(g):
+        g.glColor4f(0.25, 0.5, 0.75, 1.0)
+        g.glRasterPos3f(-0.5, 0.25, 0.5)
+        g.glBitmap(0, 0, 0, 0, 3.0, -2.0, None)
+        g.glDrawPixels(1, 1, g.GL_RGBA, g.GL_UNSIGNED_BYTE, b"\0\0\0\0")
+        g.glCopyPixels(0, 0, 2, 2, g.GL_COLOR)
+        g.glRasterPos3f(3.0, 0.0, 0.0)   # invalid: no token follows
+        g.glDrawPixels(1, 1, g.GL_RGBA, g.GL_UNSIGNED_BYTE, b"\0\0\0\0")
+    (nm, vm), (ng, vg) = run_both(scene, type)
+    vs = SIZES[type]
+    assert nm == ng == 3 * (1 + vs)
+    assert [vm[k * (1 + vs)] for k in range(3)] == [0x0704, 0x0705, 0x0706]
+    assert [vg[k * (1 + vs)] for k in range(3)] == [0x0704, 0x0705, 0x0706]
+    m = vm[:nm].reshape(3, 1 + vs)[:, 1:].astype(np.float64)
+    o = vg[:ng].reshape(3, 1 + vs)[:, 1:].astype(np.float64)
+    assert_vertices_close(o, m, type)
+
+
+def _clip_plane(g):
+    g.glClipPlane(g.GL_CLIP_PLANE0, (1.0, 0.5, 0.0, -0.1))   # keeps x + y / 2 >= 0.1
+    g.glEnable(g.GL_CLIP_PLANE0)
+
+
+@requires_mesa
+def test_user_clip_plane_points_lines_equal_mesa():
+    def scene(g):
+        _clip_plane(g)
+        prim("GL_POINTS", FAN, RGB)(g)
+        prim("GL_LINES", FAN[:4], RGB)(g)
+    compare_streams(scene)
+
+
+@requires_mesa
+def test_user_clip_plane_polygon_equals_mesa():
+    def scene(g):
+        _clip_plane(g)
+        prim("GL_TRIANGLE_FAN", FAN, RGB)(g)
+    compare_regions(scene)
