@@ -213,12 +213,13 @@ def glClear(st, mask):
         rect = (sx, sy, sx + sw, sy + sh)
     ps = st.pipeline_state()
     color_write = int(ps.i[S.I_COLOR_WRITE])
-    pipeline.clear(
-        fb, st.draw_color_buffer(), rect,
-        rgba=st.clear_color if mask & E.GL_COLOR_BUFFER_BIT else None, color_write=color_write,
-        depth=st.clear_depth if mask & E.GL_DEPTH_BUFFER_BIT and st.depth_write else None,
-        stencil=st.clear_stencil if mask & E.GL_STENCIL_BUFFER_BIT else None,
-        stencil_write_mask=st.stencil_write_mask)
+    for color in st.draw_color_buffers():
+        pipeline.clear(
+            fb, color, rect,
+            rgba=st.clear_color if mask & E.GL_COLOR_BUFFER_BIT else None, color_write=color_write,
+            depth=st.clear_depth if mask & E.GL_DEPTH_BUFFER_BIT and st.depth_write else None,
+            stencil=st.clear_stencil if mask & E.GL_STENCIL_BUFFER_BIT else None,
+            stencil_write_mask=st.stencil_write_mask)
     if mask & E.GL_ACCUM_BUFFER_BIT:
         accum.clear_accum(fb, rect, st.clear_accum)
 
@@ -244,8 +245,11 @@ def glAccum(st, op, value):
     if st.enabled[E.GL_SCISSOR_TEST]:
         sx, sy, sw, sh = st.scissor
         rect = (sx, sy, sx + sw, sy + sh)
-    accum.accumulate(fb, _ACCUM_OPS[op], value, rect, st.read_color_buffer(), st.draw_color_buffer(),
-                     int(st.pipeline_state().i[S.I_COLOR_WRITE]))
+    # RETURN writes every draw buffer; the other operations touch the accumulation plane once.
+    targets = st.draw_color_buffers() if op == E.GL_RETURN else st.draw_color_buffers()[:1]
+    for color in targets:
+        accum.accumulate(fb, _ACCUM_OPS[op], value, rect, st.read_color_buffer(), color,
+                         int(st.pipeline_state().i[S.I_COLOR_WRITE]))
 
 
 @gl_call(kind="read", immediate=True)

@@ -301,11 +301,11 @@ def _draw_image(st, kind, values, origin=None):
     elif kind == "depth":
         h, w = values.shape
         rgba = np.broadcast_to(_raster_color(st), (h, w, 4))
-        P.draw_fragments(fb, ps, st.draw_color_buffer(), _pixel_rect(st), origin, st.pixel_zoom,
-                         rgba=rgba, depth=values)
+        st.each_draw_buffer(lambda color: P.draw_fragments(
+            fb, ps, color, _pixel_rect(st), origin, st.pixel_zoom, rgba=rgba, depth=values))
     else:
-        P.draw_fragments(fb, ps, st.draw_color_buffer(), _pixel_rect(st), origin, st.pixel_zoom,
-                         rgba=values, z=st.raster_pos[2])
+        st.each_draw_buffer(lambda color: P.draw_fragments(
+            fb, ps, color, _pixel_rect(st), origin, st.pixel_zoom, rgba=values, z=st.raster_pos[2]))
 
 
 def _compiled(fn, kind):
@@ -326,17 +326,18 @@ def glDrawPixels(width, height, format, type, pixels):
     img = None
     if st is not None and format in _FORMAT_COMPONENTS and type in _TYPES and width > 0 and height > 0:
         img = _unpack(st, int(width), int(height), _FORMAT_COMPONENTS[format], type, pixels)
+    elif st is not None and format in _INDEX_FORMATS and type == E.GL_BITMAP and width > 0 and height > 0:
+        # One bit per index (0 or 1), unpacked as glBitmap's data is.
+        img = _unpack_bitmap(st, int(width), int(height), pixels)[..., None]
     return _glDrawPixels(width, height, format, type, img)
 
 
 def _glDrawPixels(st, width, height, format, type, img):
     if format not in _FORMAT_COMPONENTS:
         raise Fail(E.GL_INVALID_ENUM)
-    if type == E.GL_BITMAP:
-        if format not in _INDEX_FORMATS:
-            raise Fail(E.GL_INVALID_ENUM)
-        raise NotImplementedError("glDrawPixels with GL_BITMAP data")
-    if type not in _TYPES:
+    if type == E.GL_BITMAP and format not in _INDEX_FORMATS:
+        raise Fail(E.GL_INVALID_ENUM)
+    if type not in _TYPES and type != E.GL_BITMAP:
         raise Fail(E.GL_INVALID_ENUM)
     if width < 0 or height < 0:
         raise Fail(E.GL_INVALID_VALUE)
@@ -419,8 +420,9 @@ def _glBitmap(st, width, height, xorig, yorig, xmove, ymove, bits):
         rgba = np.broadcast_to(_raster_color(st), (height, width, 4))
         fb = st.ctx.fb
         origin = (float(np.floor(xr - float(xorig))), float(np.floor(yr - float(yorig))))
-        P.draw_fragments(fb, st.pipeline_state(), st.draw_color_buffer(), _pixel_rect(st), origin,
-                         (1.0, 1.0), rgba=rgba, present=bits, z=zr)
+        st.each_draw_buffer(lambda color: P.draw_fragments(
+            fb, st.pipeline_state(), color, _pixel_rect(st), origin, (1.0, 1.0),
+            rgba=rgba, present=bits, z=zr))
     st.raster_pos = (xr + float(xmove), yr + float(ymove), zr, wr)
 
 
@@ -503,10 +505,6 @@ def _buffer_exists(st, mode, for_read):
         raise Fail(E.GL_INVALID_OPERATION)
     if mode in (E.GL_BACK, E.GL_BACK_LEFT) and not double:
         raise Fail(E.GL_INVALID_OPERATION)
-    if not for_read and double and mode in (E.GL_FRONT_AND_BACK, E.GL_LEFT):
-        # Both colour buffers at once would need every kernel to write two planes
-        # (blending reads each one); not implemented rather than wrong.
-        raise NotImplementedError("drawing into the front and back buffers at once")
 
 
 @gl_call()

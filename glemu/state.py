@@ -233,11 +233,35 @@ class GLState:
         return ps
 
     # --- buffers -------------------------------------------------------------------------
-    def draw_color_buffer(self):
+    def draw_color_buffers(self):
+        """The colour planes glDrawBuffer names (GL_NONE: the front one; the colour write
+        mask in the pipeline state is then zero)."""
         fb = self.ctx.fb
-        if self.draw_buffer in (E.GL_BACK, E.GL_BACK_LEFT) and len(fb.colors) > 1:
-            return fb.colors[1]
-        return fb.colors[0]
+        if len(fb.colors) == 1:
+            return [fb.colors[0]]
+        if self.draw_buffer in (E.GL_BACK, E.GL_BACK_LEFT):
+            return [fb.colors[1]]
+        if self.draw_buffer in (E.GL_FRONT_AND_BACK, E.GL_LEFT):
+            return [fb.colors[0], fb.colors[1]]
+        return [fb.colors[0]]
+
+    def each_draw_buffer(self, draw):
+        """Run draw(colour plane) for every buffer glDrawBuffer names. With both front and
+        back, each pass starts from the same depth/stencil contents, so each buffer gets
+        exactly the fragments that pass, blended with its own colours."""
+        targets = self.draw_color_buffers()
+        if len(targets) == 1:
+            draw(targets[0])
+            return
+        fb = self.ctx.fb
+        before = fb.depth_stencil.copy()
+        draw(targets[0])
+        after = fb.depth_stencil
+        fb.depth_stencil = before
+        try:
+            draw(targets[1])
+        finally:
+            fb.depth_stencil = after
 
     def read_color_buffer(self):
         fb = self.ctx.fb
@@ -335,18 +359,17 @@ class GLState:
             feedback_batch(self, ps, kind, clip, attrs, idx, prov, tex)
             return
         attrs = self._texture_fog_columns(ps, attrs, batches, v, groups)
-        color = self.draw_color_buffer()
         if kind == "triangles" and self.polygon_mode != (E.GL_FILL, E.GL_FILL):
             from .polygon import ALL_EDGES, draw_polygons
             edges = np.concatenate([np.full(len(b[6]), ALL_EDGES, np.uint8) if b[8] is None else b[8]
                                     for b in batches])
-            draw_polygons(self, fb, ps, color, clip, attrs, idx, prov, edges)
+            self.each_draw_buffer(lambda color: draw_polygons(self, fb, ps, color, clip, attrs, idx, prov, edges))
         elif kind == "triangles":
-            pipeline.draw_triangles(fb, ps, color, clip, attrs, idx, prov)
+            self.each_draw_buffer(lambda color: pipeline.draw_triangles(fb, ps, color, clip, attrs, idx, prov))
         elif kind == "lines":
-            pipeline.draw_lines_batch(fb, ps, color, clip, attrs, idx, prov)
+            self.each_draw_buffer(lambda color: pipeline.draw_lines_batch(fb, ps, color, clip, attrs, idx, prov))
         else:
-            pipeline.draw_points_batch(fb, ps, color, clip, attrs, idx)
+            self.each_draw_buffer(lambda color: pipeline.draw_points_batch(fb, ps, color, clip, attrs, idx))
 
     def _texture_fog_columns(self, ps, attrs, batches, v, groups):
         """Append the columns texturing and fog read after the colour columns (4, or 8 with

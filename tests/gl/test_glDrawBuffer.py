@@ -5,8 +5,9 @@ read: FRONT, BACK, LEFT, FRONT_LEFT, BACK_LEFT. A name that is not a colour buff
 INVALID_ENUM (NONE and FRONT_AND_BACK for glReadBuffer too, in GL 1.x); a buffer the
 context lacks is INVALID_OPERATION (BACK without double buffering, RIGHT without stereo,
 AUXi without auxiliary buffers). Initial values: BACK when double-buffered, else FRONT.
-Not implemented: drawing into both colour buffers at once (FRONT_AND_BACK or LEFT in a
-double-buffered context) raises NotImplementedError rather than drawing into one."""
+FRONT_AND_BACK (and LEFT, which names both left buffers) in a double-buffered context
+draw into both: each buffer gets the fragments that pass, blended with its own colours,
+and depth/stencil are updated once."""
 import numpy as np
 import pytest
 
@@ -94,9 +95,28 @@ def test_invalid_enums():
     assert_raises_gl(GL_INVALID_ENUM, glReadBuffer, GL_FRONT_AND_BACK)
 
 
-def test_both_buffers_at_once_not_implemented():
-    new_ctx(4, 4, double=True)
-    with pytest.raises(NotImplementedError):
-        glDrawBuffer(GL_FRONT_AND_BACK)
-    with pytest.raises(NotImplementedError):
-        glDrawBuffer(GL_LEFT)
+@pytest.mark.parametrize("mode", [GL_FRONT_AND_BACK, GL_LEFT])
+def test_both_buffers_at_once(mode):
+    c = new_ctx(4, 4, double=True)
+    _clear(1, 0, 0)                      # back red
+    glDrawBuffer(GL_FRONT)
+    _clear(0, 0, 1)                      # front blue
+    glDrawBuffer(mode)
+    assert int(glGetIntegerv(GL_DRAW_BUFFER)) == mode
+    glEnable(GL_BLEND)
+    glBlendFunc(GL_ONE, GL_ONE)
+    glEnable(GL_STENCIL_TEST)
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR)
+    glMatrixMode(GL_PROJECTION)
+    glLoadIdentity()
+    glOrtho(0, 4, 0, 4, -1, 1)
+    glColor3f(0, 1, 0)
+    glRectf(0, 0, 2, 4)                  # green added to the left half of both buffers
+    glReadBuffer(GL_BACK)
+    assert read_rgba()[0, 0, :3].tolist() == [255, 255, 0] and read_rgba()[0, 3, :3].tolist() == [255, 0, 0]
+    glReadBuffer(GL_FRONT)
+    assert read_rgba()[0, 0, :3].tolist() == [0, 255, 255] and read_rgba()[0, 3, :3].tolist() == [0, 0, 255]
+    s = np.asarray(glReadPixels(0, 0, 4, 4, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE)).reshape(4, 4)
+    assert (s[:, :2] == 1).all() and (s[:, 2:] == 0).all()   # one INCR, not two
+    _clear(1, 1, 1)                      # glClear clears both
+    assert (c.fb.colors[0][..., :3] == 255).all() and (c.fb.colors[1][..., :3] == 255).all()

@@ -283,3 +283,14 @@ def test_pixels_and_polygons_agree(name):
     (c0, d0, s0), (c1, d1, s1) = results
     assert (s0 == s1).all() and (d0 == d1).all() and (c0 == c1).all()
     assert len(np.unique(s0)) > 1 or name in ("depth-nowrite", "alpha-blend", "scissor")
+
+
+def test_stencil_index_from_bitmap_data():
+    """GL_BITMAP data: one bit per index, most significant bit first, rows aligned."""
+    new_ctx(8, 2)
+    glWindowPos2i(0, 0)
+    glDrawPixels(8, 2, GL_STENCIL_INDEX, GL_BITMAP, bytes([0b10110000, 0, 0, 0, 0b00000001, 0, 0, 0]))
+    s = np.asarray(glReadPixels(0, 0, 8, 2, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE)).reshape(2, 8)
+    assert s[0].tolist() == [1, 0, 1, 1, 0, 0, 0, 0]
+    assert s[1].tolist() == [0, 0, 0, 0, 0, 0, 0, 1]
+    assert_raises_gl(GL_INVALID_ENUM, glDrawPixels, 8, 2, GL_RGBA, GL_BITMAP, bytes(8))

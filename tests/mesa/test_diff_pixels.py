@@ -255,3 +255,4 @@ def test_raster_position_transform_and_validity():
         gl.glRasterPos3f(0.0, 0.0, 5.0)        # behind the eye: invalid, nothing drawn
         gl.glDrawPixels(24, 20, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, np.full_like(IMG, 255))
     compare(scene, stencil=False, color_levels=10, depth_levels=2)
+
