@@ -56,14 +56,14 @@ def draw_lines_batch(fb, state, color, clip, attrs, segs, provoking):
     if len(segs) == 0 or _empty_rect(state):
         return
     bind_framebuffer(state, fb)
-    draw_lines(clip, attrs, segs, provoking, state.i, state.f, color, fb.depth_stencil)
+    draw_lines(clip, attrs, segs, provoking, state.i, state.f, color, fb.depth_stencil, state.tex, state.tex_levels)
 
 
 def draw_points_batch(fb, state, color, clip, attrs, idx):
     if len(idx) == 0 or _empty_rect(state):
         return
     bind_framebuffer(state, fb)
-    draw_points(clip, attrs, idx, state.i, state.f, color, fb.depth_stencil)
+    draw_points(clip, attrs, idx, state.i, state.f, color, fb.depth_stencil, state.tex, state.tex_levels)
 
 
 def clear(fb, color, rect, *, rgba=None, color_write=15, depth=None, stencil=None, stencil_write_mask=-1):

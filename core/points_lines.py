@@ -12,6 +12,16 @@ major-axis pixel whose diamond the segment exits (judged along the major axis), 
 consecutive segments of a strip share their joint exactly once; the fragment's minor
 coordinate is the pixel centre nearest the line, widened to `width` pixels along the
 minor axis for wide lines. Attributes are interpolated perspective-correctly along it.
+
+Texturing and fog (core/texture.py texture_fog_fragment, which reads plane equations as
+triangle records hold them): a point's texture coordinates and fog coordinate are its
+vertex's, constant over its square (zero derivatives: the level of detail is that of
+magnification, as llvmpipe's constant coefficients for non-sprite points). A line's s/w,
+t/w, q/w planes change only along its major axis, like its colours: every fragment of a
+major-axis column (of a wide line too) takes the value at the line's point in that column
+(measured against llvmpipe: near texel edges it agrees with this and not with projecting
+the pixel onto the line), and s = (s/w) / (q/w) stays perspective-correct. Untextured,
+unfogged points and lines skip all of it (a branch on uniform state per fragment).
 """
 import math
 
@@ -22,6 +32,7 @@ from . import state as S
 from .clip import (NO_USER_PLANES, N_FIXED_PLANES, guard_band, load_vertex, outcode_user, plane_distance_user,
                    to_window, user_planes)
 from .fragment import quantise_depth, shade_fragment
+from .texture import texture_fog_fragment
 
 
 @njit(cache=True)
@@ -37,7 +48,7 @@ def _quantise_depth(z, ist, fst):
 
 
 @njit(cache=True)
-def draw_points(clip, attrs, idx, ist, fst, color, ds):
+def draw_points(clip, attrs, idx, ist, fst, color, ds, tex, tex_levels):
     k = attrs.shape[1]
     cen = fst[S.F_PIXEL_CENTER]
     size = max(1, int(math.floor(fst[S.F_POINT_SIZE] + 0.5)))
@@ -51,6 +62,11 @@ def draw_points(clip, attrs, idx, ist, fst, color, ds):
     one = float(1 << ist[S.I_SUBPIXEL_BITS])
     col = np.zeros(max(k, 4))
     up = user_planes(ist, fst)
+    shade_tex = ist[S.I_TEXTURE] != 0 or ist[S.I_FOG] != 0
+    # Constant planes (value, 0, 0) of the point's attributes, laid out as a triangle record.
+    planes = np.zeros((1, 3 * (2 + k)))
+    tex_out = np.zeros(4)
+    tex_tmp = np.zeros(4)
     for p in range(idx.shape[0]):
         v = clip[idx[p]]
         # A point outside the view volume or a user clip plane is discarded whole.
@@ -69,9 +85,16 @@ def draw_points(clip, attrs, idx, ist, fst, color, ds):
         zq = _quantise_depth(zw + units * r_unit, ist, fst)
         for a in range(k):
             col[a] = attrs[idx[p], a]
+        if shade_tex:
+            for a in range(k):
+                planes[0, 6 + 3 * a] = col[a]
+        r, g, b, al = col[0], col[1], col[2], col[3]
         for j in range(max(j0, ry0), min(j0 + size, ry1)):
             for i in range(max(i0, rx0), min(i0 + size, rx1)):
-                shade_fragment(i, j, zq, col[0], col[1], col[2], col[3], False, ist, fst, color, ds)
+                if shade_tex:
+                    r, g, b, al = texture_fog_fragment(i, j, planes, 0, col, col[0], col[1], col[2], col[3],
+                                                       ist, fst, tex, tex_levels, tex_out, tex_tmp)
+                shade_fragment(i, j, zq, r, g, b, al, False, ist, fst, color, ds)
 
 
 @njit(cache=True)
@@ -130,7 +153,23 @@ def _clip_segment_user(a, b, gx, gy, zmin, up):
 
 
 @njit(cache=True)
-def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds):
+def _line_planes(planes, pa, pb, wa, wb, ua, va, du, dv, tc, k):
+    """planes[0] gets the s/w, t/w, q/w planes (texture columns tc..tc+2) of the segment
+    from (ua, va) to (ua + du, va + dv) with clipped end rows pa, pb and 1/w wa, wb: each
+    value changes along the major axis only (see the module note)."""
+    x_major = abs(du) >= abs(dv)
+    for a in range(tc, min(tc + 3, k)):
+        qa = pa[4 + a] * wa
+        dq = pb[4 + a] * wb - qa
+        gx = dq / du if x_major else 0.0
+        gy = 0.0 if x_major else dq / dv
+        planes[0, 6 + 3 * a] = qa - gx * ua - gy * va
+        planes[0, 7 + 3 * a] = gx
+        planes[0, 8 + 3 * a] = gy
+
+
+@njit(cache=True)
+def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels):
     k = attrs.shape[1]
     ncomp = 4 + k
     cen = fst[S.F_PIXEL_CENTER]
@@ -144,6 +183,12 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds):
     pa = np.empty(ncomp)
     pb = np.empty(ncomp)
     col = np.zeros(max(k, 4))
+    shade_tex = ist[S.I_TEXTURE] != 0 or ist[S.I_FOG] != 0
+    # Colour columns before smooth_from are flat-shaded under GL_FLAT, the others never.
+    nflat = min(k, ist[S.I_SMOOTH_FROM]) if flat else 0
+    planes = np.zeros((1, 3 * (2 + k)))
+    tex_out = np.zeros(4)
+    tex_tmp = np.zeros(4)
     for s in range(segs.shape[0]):
         ia = segs[s, 0]
         ib = segs[s, 1]
@@ -186,8 +231,10 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds):
             m1 += 1
         slope = (dv / du if x_major else du / dv) * sdir  # minor change per unit of travel
         if flat:
-            for a in range(k):
+            for a in range(nflat):
                 col[a] = attrs[prov[s], a]
+        if shade_tex and ist[S.I_TEXTURE] != 0:
+            _line_planes(planes, pa, pb, wa, wb, ua, va_, du, dv, ist[S.I_TEX_COL], k)
         for m in range(m0, m1 + 1):
             t = (m - start) / d
             if x_major:
@@ -208,10 +255,11 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds):
                     continue
             z = za + t * (zb - za)
             zq = _quantise_depth(z, ist, fst)
-            if not flat:
+            if nflat < k:
                 iw = wa + t * (wb - wa)
-                for a in range(k):
+                for a in range(nflat, k):
                     col[a] = (pa[4 + a] * wa + t * (pb[4 + a] * wb - pa[4 + a] * wa)) / iw
+            r, g, b, al = col[0], col[1], col[2], col[3]
             for n in range(n0, n0 + width):
                 if x_major:
                     i, j = m, n
@@ -219,4 +267,7 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds):
                     i, j = n, m
                 if i < rx0 or i >= rx1 or j < ry0 or j >= ry1:
                     continue
-                shade_fragment(i, j, zq, col[0], col[1], col[2], col[3], False, ist, fst, color, ds)
+                if shade_tex:
+                    r, g, b, al = texture_fog_fragment(i, j, planes, 0, col, col[0], col[1], col[2], col[3],
+                                                       ist, fst, tex, tex_levels, tex_out, tex_tmp)
+                shade_fragment(i, j, zq, r, g, b, al, False, ist, fst, color, ds)

@@ -101,4 +101,4 @@ class PipelineState:
         f[F_FOG_END] = 1.0
         # The bound texture's packed mip levels (core/texture.py), empty when unused.
         self.tex = np.zeros(4, np.float32)
-        self.tex_levels = np.zeros((1, 3), np.int64)
+        self.tex_levels = np.zeros((1, 5), np.int64)

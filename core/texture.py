@@ -1,15 +1,20 @@
 """Texture sampling, texture environment and fog for one fragment (GL 1.1 3.8, 3.9, 3.10).
 
-The bound 2D texture reaches the kernels as two plain arrays: `tex`, float32 RGBA texels
+The bound texture reaches the kernels as two plain arrays: `tex`, float32 RGBA texels
 of every mip level one after another (row-major, rows bottom-up as GL's t), and `levels`,
-int64 rows (offset in texels, width, height) per level. Texels already hold the base
-internal format's components expanded to RGBA (luminance in r, g, b; missing alpha 1).
-The sampler state (filters, wraps, environment, fog) is read from core/state.py slots.
+int64 rows (offset in texels, width, height, border, one_d) per level. Width and height
+are the image's without its border; a level with border 1 stores (width + 2) texels per
+row and (height + 2) rows (one row for a 1D texture), border texels included. Texels
+already hold the base internal format's components expanded to RGBA (luminance in r, g,
+b; missing alpha 1). The sampler state (filters, wraps, environment, fog) is read from
+core/state.py slots. A 1D texture (one_d = 1) is a 2D texture of height 1 whose t is
+ignored: sampling and the level of detail use s alone (GL 1.1 3.8).
 
 Coordinates: u = s * width (texel units), texel i covers [i, i + 1). NEAREST takes
 floor(u); LINEAR blends the texels around u - 1/2. Wraps: REPEAT takes indices modulo
 the size; CLAMP_TO_EDGE clamps indices; CLAMP (GL 1.x) clamps s to [0, 1] and lets
-LINEAR reach outside the image, where it reads the border colour (as Mesa and llvmpipe).
+LINEAR reach texels -1 and width: the border texels when the image has a border, else
+the border colour (as llvmpipe, which blends with the border colour there).
 """
 import math
 
@@ -34,26 +39,26 @@ FOG_LINEAR, FOG_EXP, FOG_EXP2 = 0, 1, 2
 
 def empty_texture():
     """The arrays passed when no texture is used (keeps the kernel signatures fixed)."""
-    return np.zeros(4, np.float32), np.zeros((1, 3), np.int64)
+    return np.zeros(4, np.float32), np.zeros((1, 5), np.int64)
 
 
 @njit(cache=True, inline='always')
 def _wrap_index(i, n, wrap):
+    """The texel index for LINEAR's neighbour i: CLAMP keeps -1 and n (border texels)."""
     if wrap == REPEAT:
         return i % n
-    if i < 0:
-        return -1 if wrap == CLAMP else 0
-    if i >= n:
-        return -1 if wrap == CLAMP else n - 1
-    return i
+    if wrap == CLAMP:
+        return min(max(i, -1), n)
+    return min(max(i, 0), n - 1)
 
 
 @njit(cache=True)
-def _texel(tex, off, w, i, j, c, border):
-    """Component c of texel (i, j); an index of -1 (outside a CLAMP image) reads the border."""
-    if i < 0 or j < 0:
+def _texel(tex, off, w, h, b, bt, i, j, c, border):
+    """Component c of texel (i, j), -1 <= i <= w, -1 <= j <= h; with no border there (b, bt
+    = 0) a texel outside the image is the border colour."""
+    if (b == 0 and (i < 0 or i >= w)) or (bt == 0 and (j < 0 or j >= h)):
         return border[c]
-    return tex[4 * (off + j * w + i) + c]
+    return tex[4 * (off + (j + bt) * (w + 2 * b) + i + b) + c]
 
 
 @njit(cache=True)
@@ -62,6 +67,13 @@ def sample_level(tex, levels, lev, s, t, linear, wrap_s, wrap_t, border, out):
     off = levels[lev, 0]
     w = levels[lev, 1]
     h = levels[lev, 2]
+    b = levels[lev, 3]
+    bt = b
+    if levels[lev, 4] != 0:
+        # 1D: one row, no border rows; t must not matter.
+        t = 0.5
+        wrap_t = REPEAT
+        bt = 0
     if wrap_s != REPEAT:
         s = min(max(s, 0.0), 1.0)
     if wrap_t != REPEAT:
@@ -71,28 +83,28 @@ def sample_level(tex, levels, lev, s, t, linear, wrap_s, wrap_t, border, out):
     if not linear:
         i = np.int64(math.floor(u))
         j = np.int64(math.floor(v))
-        # CLAMP with NEAREST never leaves the image: s = 1 is the last texel.
+        # NEAREST never reads the border: s = 1 under CLAMP is the last texel.
         i = i % w if wrap_s == REPEAT else min(max(i, 0), w - 1)
         j = j % h if wrap_t == REPEAT else min(max(j, 0), h - 1)
         for c in range(4):
-            out[c] = tex[4 * (off + j * w + i) + c]
+            out[c] = tex[4 * (off + (j + bt) * (w + 2 * b) + i + b) + c]
         return
     u -= 0.5
     v -= 0.5
     fi = math.floor(u)
     fj = math.floor(v)
     a = u - fi
-    b = v - fj
+    bb = v - fj
     i0 = _wrap_index(np.int64(fi), w, wrap_s)
     i1 = _wrap_index(np.int64(fi) + 1, w, wrap_s)
     j0 = _wrap_index(np.int64(fj), h, wrap_t)
     j1 = _wrap_index(np.int64(fj) + 1, h, wrap_t)
     for c in range(4):
-        t00 = _texel(tex, off, w, i0, j0, c, border)
-        t10 = _texel(tex, off, w, i1, j0, c, border)
-        t01 = _texel(tex, off, w, i0, j1, c, border)
-        t11 = _texel(tex, off, w, i1, j1, c, border)
-        out[c] = (1 - a) * (1 - b) * t00 + a * (1 - b) * t10 + (1 - a) * b * t01 + a * b * t11
+        t00 = _texel(tex, off, w, h, b, bt, i0, j0, c, border)
+        t10 = _texel(tex, off, w, h, b, bt, i1, j0, c, border)
+        t01 = _texel(tex, off, w, h, b, bt, i0, j1, c, border)
+        t11 = _texel(tex, off, w, h, b, bt, i1, j1, c, border)
+        out[c] = (1 - a) * (1 - bb) * t00 + a * (1 - bb) * t10 + (1 - a) * bb * t01 + a * bb * t11
 
 
 @njit(cache=True)
@@ -189,15 +201,20 @@ def texture_fog_fragment(i, j, tri_f, t, attr, r, g, b, a, ist, fst, tex, levels
         ns = tri_f[t, bs] + tri_f[t, bs + 1] * i + tri_f[t, bs + 2] * j
         nt = tri_f[t, bt] + tri_f[t, bt + 1] * i + tri_f[t, bt + 2] * j
         nq = tri_f[t, bq] + tri_f[t, bq + 1] * i + tri_f[t, bq + 2] * j
-        s = ns / nq
-        tt = nt / nq
+        # q = 0 (a direction, not a point) has no texel: the spec leaves it open; taking
+        # s = t = 0 keeps Numba's float division from raising ZeroDivisionError.
+        inv_q = 1.0 / nq if nq != 0.0 else 0.0
+        s = ns * inv_q
+        tt = nt * inv_q
         w0 = levels[0, 1]
         h0 = levels[0, 2]
         # Level of detail from the exact derivatives of s and t in x and y.
-        dsdx = (tri_f[t, bs + 1] - s * tri_f[t, bq + 1]) / nq * w0
-        dsdy = (tri_f[t, bs + 2] - s * tri_f[t, bq + 2]) / nq * w0
-        dtdx = (tri_f[t, bt + 1] - tt * tri_f[t, bq + 1]) / nq * h0
-        dtdy = (tri_f[t, bt + 2] - tt * tri_f[t, bq + 2]) / nq * h0
+        dsdx = (tri_f[t, bs + 1] - s * tri_f[t, bq + 1]) * inv_q * w0
+        dsdy = (tri_f[t, bs + 2] - s * tri_f[t, bq + 2]) * inv_q * w0
+        dtdx = (tri_f[t, bt + 1] - tt * tri_f[t, bq + 1]) * inv_q * h0
+        dtdy = (tri_f[t, bt + 2] - tt * tri_f[t, bq + 2]) * inv_q * h0
+        if levels[0, 4] != 0:
+            dtdx = dtdy = 0.0      # 1D: rho from s alone
         rho2 = max(dsdx * dsdx + dtdx * dtdx, dsdy * dsdy + dtdy * dtdy)
         lam = 0.5 * math.log2(rho2) if rho2 > 0 else -1e30
         border = fst[S.F_TEX_BORDER:S.F_TEX_BORDER + 4]

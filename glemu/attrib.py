@@ -4,8 +4,12 @@ Each group names the GLState fields and glEnable capabilities it saves; a push s
 deep copy of those named by the mask, a pop restores exactly what its push saved. The
 stack holds MAX_ATTRIB_STACK_DEPTH entries (GL_STACK_OVERFLOW / GL_STACK_UNDERFLOW beyond).
 Groups without state in glemu (stipple patterns, evaluators) save nothing more than their
-enables. Texture and fog state live in glemu/texture.py and glemu/fog.py: their records
-(st._texture's binding and environment, st._fog) are saved when they exist.
+enables. Texture, texgen and fog state live in glemu/texture.py, glemu/texgen.py and
+glemu/fog.py: their records are saved when they exist. GL_TEXTURE_BIT (table 6.15/6.16)
+saves the 1D and 2D bindings, the parameters of the objects bound then (filters, wraps,
+border colour, priority: not their images), the environment and the texgen modes and
+planes; a pop rebinds the saved names and restores those objects' parameters, skipping
+an object deleted since (as Mesa).
 """
 import copy
 
@@ -47,16 +51,42 @@ GROUPS = {
     E.GL_EVAL_BIT: ((), (E.GL_AUTO_NORMAL,) + tuple(range(E.GL_MAP1_COLOR_4, E.GL_MAP1_VERTEX_4 + 1))
                     + tuple(range(E.GL_MAP2_COLOR_4, E.GL_MAP2_VERTEX_4 + 1))),
     E.GL_LIST_BIT: (("list_base",), ()),
-    E.GL_TEXTURE_BIT: (("_texture",), (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D) + _TEXGEN),
+    E.GL_TEXTURE_BIT: (("_texture", "_texgen"), (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D) + _TEXGEN),
     E.GL_SCISSOR_BIT: (("scissor",), (E.GL_SCISSOR_TEST,)),
 }
-_TEXTURE_FIELDS = ("bound", "env_mode", "env_color")
+_TEXTURE_FIELDS = ("env_mode", "env_color")
+_OBJECT_FIELDS = ("min_filter", "mag_filter", "wrap_s", "wrap_t", "border_color", "priority")
+
+
+def _save_texture(ts):
+    saved = {f: copy.deepcopy(getattr(ts, f)) for f in _TEXTURE_FIELDS}
+    for target, bound in ((E.GL_TEXTURE_2D, "bound"), (E.GL_TEXTURE_1D, "bound_1d")):
+        obj = ts.current(target)
+        saved[target] = (getattr(ts, bound), {f: getattr(obj, f) for f in _OBJECT_FIELDS})
+    return saved
+
+
+def _restore_texture(ts, saved):
+    for f in _TEXTURE_FIELDS:
+        setattr(ts, f, saved[f])
+    for target, bound in ((E.GL_TEXTURE_2D, "bound"), (E.GL_TEXTURE_1D, "bound_1d")):
+        name, params = saved[target]
+        if name != 0 and name not in ts.objects:
+            continue
+        setattr(ts, bound, name)
+        obj = ts.current(target)
+        for f, v in params.items():
+            setattr(obj, f, v)
+        obj.touched()
 
 
 def _save_field(st, name):
     if name == "_texture":
-        ts = getattr(st, "_texture", None)
-        return None if ts is None else {f: copy.deepcopy(getattr(ts, f)) for f in _TEXTURE_FIELDS if hasattr(ts, f)}
+        from .texture import texture_state
+        return _save_texture(texture_state(st))
+    if name == "_texgen":
+        from .texgen import texgen_state
+        return copy.deepcopy(texgen_state(st))
     if not hasattr(st, name):
         return _MISSING
     return copy.deepcopy(getattr(st, name))
@@ -66,11 +96,7 @@ def _restore_field(st, name, value):
     if value is _MISSING:
         return
     if name == "_texture":
-        ts = getattr(st, "_texture", None)
-        if value is not None and ts is not None:
-            for f, v in value.items():
-                if f != "bound" or v in ts.objects:     # a deleted texture is not rebound
-                    setattr(ts, f, v)
+        _restore_texture(st._texture, value)
         return
     if name == "enabled":
         st.enabled.update(value)

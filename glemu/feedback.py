@@ -21,6 +21,7 @@ import ctypes
 import numpy as np
 
 from core import feedback as F
+from core import state as S
 
 from . import enums as E
 from ._call import Fail, check_enum, gl_call
@@ -164,10 +165,11 @@ def parse_feedback(buffer, count, type):
 
 
 # --- batches (called by GLState.flush) ------------------------------------------------------
-def feedback_batch(st, ps, kind, clip, attrs, idx, prov, texcoords):
+def feedback_batch(st, ps, kind, clip, attrs, idx, prov, texcoords, edges=None):
     """Append the feedback of one flushed batch: core state ps (user clip planes filled in),
     clip-space positions, lit colours (4 or 8 columns), texture coordinates (n, 4) already
-    through the texture matrix."""
+    through the texture matrix; for triangles, their edge masks (glemu/polygon.py, None:
+    all edges), which glPolygonMode's line and point modes report."""
     f = _fb(st)
     if f.count > f.size:
         return   # overflowed already: nothing more can be stored
@@ -176,29 +178,120 @@ def feedback_batch(st, ps, kind, clip, attrs, idx, prov, texcoords):
     clip = np.ascontiguousarray(clip, np.float64)
     idx = np.ascontiguousarray(idx, np.int64)
     prov = np.ascontiguousarray(prov, np.int64)
-    if kind == "triangles":
-        counts, verts = F.feedback_triangles(clip, a, ncol, idx.reshape(-1, 3), prov, ps.i, ps.f)
-        keep = np.flatnonzero(counts)
-        counts = counts[keep]
-        rows = (keep[:, None] * F.MAX_CLIP_VERTS + np.arange(F.MAX_CLIP_VERTS)).reshape(-1)
-        rows = rows[(np.arange(F.MAX_CLIP_VERTS)[None, :] < counts[:, None]).reshape(-1)]
-        values = _records(f.type, E.GL_POLYGON_TOKEN, verts[rows], counts, with_count=True)
+    if kind == "triangles" and st.polygon_mode != (E.GL_FILL, E.GL_FILL):
+        values = _polygon_mode_records(st, ps, f.type, clip, a, ncol, idx.reshape(-1, 3), prov, edges)
+    elif kind == "triangles":
+        values = _polygon_records(ps, f.type, clip, a, ncol, idx.reshape(-1, 3), prov)
     elif kind == "lines":
         segs = idx.reshape(-1, 2)
-        keep, verts = F.feedback_lines(clip, a, ncol, segs, prov, ps.i, ps.f)
         # The stipple counter resets where a new glBegin starts (GL_LINES: every segment):
         # there a segment does not begin at the previous segment's end vertex.
         reset = np.ones(len(segs), bool)
         reset[1:] = segs[1:, 0] != segs[:-1, 1]
-        k = np.flatnonzero(keep)
-        tokens = np.where(reset[k], E.GL_LINE_RESET_TOKEN, E.GL_LINE_TOKEN)
-        rows = (2 * k[:, None] + np.arange(2)).reshape(-1)
-        values = _records(f.type, tokens, verts[rows], np.full(len(k), 2, np.int64))
+        values = _line_records(ps, f.type, clip, a, ncol, segs, prov, reset)
     else:
-        keep, verts = F.feedback_points(clip, a, ncol, idx.reshape(-1), ps.i, ps.f)
-        k = np.flatnonzero(keep)
-        values = _records(f.type, E.GL_POINT_TOKEN, verts[k], np.ones(len(k), np.int64))
+        values = _point_records(ps, f.type, clip, a, ncol, idx.reshape(-1))
     _append(f, values)
+
+
+def _polygon_records(ps, type, clip, a, ncol, tris, prov):
+    counts, verts = F.feedback_triangles(clip, a, ncol, tris, prov, ps.i, ps.f)
+    keep = np.flatnonzero(counts)
+    counts = counts[keep]
+    rows = (keep[:, None] * F.MAX_CLIP_VERTS + np.arange(F.MAX_CLIP_VERTS)).reshape(-1)
+    rows = rows[(np.arange(F.MAX_CLIP_VERTS)[None, :] < counts[:, None]).reshape(-1)]
+    return _records(type, E.GL_POLYGON_TOKEN, verts[rows], counts, with_count=True)
+
+
+def _line_records(ps, type, clip, a, ncol, segs, prov, reset):
+    """Records of the segments that survive clipping; reset (per segment): a stipple reset
+    happens before it, so the next surviving segment is a GL_LINE_RESET_TOKEN."""
+    keep, verts = F.feedback_lines(clip, a, ncol, segs, prov, ps.i, ps.f)
+    k = np.flatnonzero(keep)
+    # A reset before a clipped-away segment carries on to the next one that is reported.
+    since = np.cumsum(reset)
+    before = np.concatenate([[0], since[k[:-1]]]) if len(k) else since[:0]
+    tokens = np.where(since[k] > before, E.GL_LINE_RESET_TOKEN, E.GL_LINE_TOKEN)
+    rows = (2 * k[:, None] + np.arange(2)).reshape(-1)
+    return _records(type, tokens, verts[rows], np.full(len(k), 2, np.int64))
+
+
+def _point_records(ps, type, clip, a, ncol, idx):
+    keep, verts = F.feedback_points(clip, a, ncol, idx, ps.i, ps.f)
+    k = np.flatnonzero(keep)
+    return _records(type, E.GL_POINT_TOKEN, verts[k], np.ones(len(k), np.int64))
+
+
+def _polygon_mode_records(st, ps, type, clip, a, ncol, tris, prov, edges):
+    """Triangles under glPolygonMode: each polygon, in submission order, as a polygon
+    record (GL_FILL), as line records of its boundary edges (GL_LINE: the first reported
+    one of each polygon a GL_LINE_RESET_TOKEN) or as point records of the (clipped)
+    polygon's vertices that start them (GL_POINT), in Mesa's order (glemu/polygon.py mesa_order). Facing,
+    culling, flat and two-sided colour and the line/point polygon offset are decided as
+    for drawing (glemu/polygon.py draw_polygons). Edges are clipped against the view
+    volume as lines (a cut along its faces is no edge, as Mesa); polygons that a user clip
+    plane cuts are clipped as polygons first, so the cut along the plane is an edge (as
+    Mesa, and as drawing does)."""
+    from .polygon import (ALL_EDGES, classify, face_colours, mesa_order, offset_clip_z, ordered_edges,
+                          piece_edges, user_plane_pieces, window_depth_slope, without_user_planes)
+    if edges is None:
+        edges = np.full(len(tris), ALL_EDGES, np.uint8)
+    keep, front, mode = classify(st, clip, tris)
+    mode = np.where(keep, mode, 0)
+    bounds = [0, *(np.flatnonzero(np.diff(mode)) + 1), len(mode)]
+    corners = slope = None
+    order = {}
+    out = []
+    for s0, s1 in zip(bounds[:-1], bounds[1:]):
+        m = mode[s0]
+        if m == 0:
+            continue
+        if m == E.GL_FILL:
+            out.append(_polygon_records(ps, type, clip, a, ncol, tris[s0:s1], prov[s0:s1]))
+            continue
+        as_lines = m == E.GL_LINE
+        if corners is None:
+            corners = face_colours(st, ps, a, tris, prov, front, ncol)
+            slope = window_depth_slope(st, clip, tris)
+        if as_lines not in order:
+            order[as_lines] = mesa_order(edges, as_lines)
+        pid, rank = (r[s0:s1] for r in order[as_lines])
+        t = tris[s0:s1]
+        enabled = st.enabled[E.GL_POLYGON_OFFSET_LINE if as_lines else E.GL_POLYGON_OFFSET_POINT]
+        c = np.ascontiguousarray(offset_clip_z(st, ps, clip, t, slope[s0:s1], enabled))
+        ca = np.ascontiguousarray(corners[s0:s1].reshape(3 * len(t), -1))
+        ti, k, _ = ordered_edges(edges[s0:s1], pid, rank)
+        segs = np.stack([3 * ti + k, 3 * ti + (k + 1) % 3], axis=1).astype(np.int64)
+        seg_pid, seg_rank = pid[ti], rank[ti, k]
+        run_ps = ps
+        if ps.i[S.I_CLIP_PLANES]:
+            # Polygons cut by a user plane are clipped first: the cut is an edge (as Mesa).
+            cut, pieces = user_plane_pieces(ps, c, ca, edges[s0:s1])
+            whole = ~cut[ti]
+            segs, seg_pid, seg_rank = segs[whole], seg_pid[whole], seg_rank[whole]
+            if pieces:
+                pc, pa, psegs, ptri, _ = piece_edges(pieces, as_lines)
+                segs = np.concatenate([segs, psegs + len(c)])
+                seg_pid = np.concatenate([seg_pid, pid[ptri]])
+                seg_rank = np.concatenate([seg_rank, 1000 + np.arange(len(psegs))])
+                c = np.ascontiguousarray(np.concatenate([c, pc]))
+                ca = np.ascontiguousarray(np.concatenate([ca, pa]))
+                order_ = np.lexsort((seg_rank, seg_pid))
+                segs, seg_pid = segs[order_], seg_pid[order_]
+            run_ps = without_user_planes(ps)
+        first = np.ones(len(segs), bool)
+        first[1:] = seg_pid[1:] != seg_pid[:-1]
+        segs = np.ascontiguousarray(segs, np.int64)
+        if as_lines:
+            out.append(_line_records(run_ps, type, c, ca, ncol, segs, segs[:, 0].copy(), first))
+        else:
+            # The vertices of the clipped polygon that start a boundary edge: the start of
+            # each boundary edge's part inside the volume (a vertex where the edge enters
+            # it is one, as in Mesa; where it leaves, the cut along the face is no edge).
+            keep, verts = F.feedback_lines(c, ca, ncol, segs, segs[:, 0].copy(), run_ps.i, run_ps.f)
+            kept = np.flatnonzero(keep)
+            out.append(_records(type, E.GL_POINT_TOKEN, verts[2 * kept], np.ones(len(kept), np.int64)))
+    return np.concatenate(out) if out else np.zeros(0, np.float32)
 
 
 def feedback_pixels(st, token):

@@ -24,6 +24,8 @@ from .pixels import *  # noqa: F401,F403
 from .pixels import __all__ as _pixels_all
 from .texture import *  # noqa: F401,F403
 from .texture import __all__ as _texture_all
+from .texgen import *  # noqa: F401,F403
+from .texgen import __all__ as _texgen_all
 from .fog import *  # noqa: F401,F403
 from .fog import __all__ as _fog_all
 from .feedback import *  # noqa: F401,F403
@@ -34,6 +36,8 @@ from .clipping import *  # noqa: F401,F403
 from .clipping import __all__ as _clipping_all
 from .attrib import *  # noqa: F401,F403
 from .attrib import __all__ as _attrib_all
+from .arrays import *  # noqa: F401,F403
+from .arrays import __all__ as _arrays_all
 from .state import BLEND_FACTORS, COMPARE, MAX_VIEWPORT_DIM, STENCIL_OPS
 
 
@@ -266,5 +270,5 @@ __all__ = sorted(
     [n for n in dir(E) if n.startswith("GL_")]
     + [n for n, v in dict(globals()).items() if n.startswith("gl") and callable(v)]
     + list(_immediate_all) + list(_lists_all) + list(_lighting_all) + list(_matrices_all) + list(_queries_all)
-    + list(_pixels_all) + list(_feedback_all) + list(_texture_all) + list(_fog_all)
+    + list(_pixels_all) + list(_feedback_all) + list(_texture_all) + list(_texgen_all) + list(_fog_all)
     + list(_polygon_all) + list(_clipping_all) + list(_attrib_all))

@@ -90,6 +90,7 @@ def glBegin(st, mode):
     st.vnormals = []
     st.vtexcoords = []
     st.vedges = []
+    st.material_runs = None      # glMaterial inside this glBegin/glEnd (glemu/lighting.py)
 
 
 @gl_call(kind="transform", in_begin=True)
@@ -103,16 +104,31 @@ def glEnd(st):
     st.verts, st.vcolors, st.vnormals, st.vtexcoords, st.vedges = [], [], [], [], []
     n = len(verts)
     if n == 0:
+        st.material_runs = None
         return
     kind, idx, prov = decompose(mode, n)
     if len(idx) == 0:
+        st.material_runs = None
         return
     edges = None
     if kind == "triangles":
         # Which triangle edges are polygon edges, for glPolygonMode (glemu/polygon.py).
         from .polygon import edge_masks
         edges = edge_masks(mode, n, idx, None if all(flags) else flags)
-    st.submit(kind, verts, colors, normals, texcoords, idx, prov, edges=edges)
+    runs = getattr(st, "material_runs", None)
+    st.material_runs = None
+    if runs is None:
+        st.submit(kind, verts, colors, normals, texcoords, idx, prov, edges=edges)
+        return
+    # Materials changed inside: this primitive is lit run by run, alone in its batch (the
+    # in-begin glMaterial flushed the batches before it).
+    st.flush()
+    st.pending_material_runs = runs
+    try:
+        st.submit(kind, verts, colors, normals, texcoords, idx, prov, edges=edges)
+        st.flush()
+    finally:
+        st.pending_material_runs = None
 
 
 def _emit(x, y, z, w):

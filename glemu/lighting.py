@@ -12,9 +12,12 @@ current colours (n, 4); groups lists (start, end, mvp, modelview) runs of vertic
 under one matrix pair. It returns the per-vertex colours (n, 4), or (n, 8) with the back
 colour in columns 4..7 with two-sided lighting (GLState sets st.two_sided_color then).
 
-glMaterial between glBegin and glEnd is accepted, but a batch is lit with the material
-current when it is drawn (at the latest when the next state change flushes it): a change
-of material inside one glBegin/glEnd applies to all of that primitive's vertices.
+glMaterial between glBegin and glEnd changes the material of the vertices that follow it
+(spec 2.13.2, 2.13.3: it is a current vertex attribute there). Outside glBegin/glEnd it is
+a state change, which flushes the pending batch first, so a batch is lit with one material
+except where such changes were recorded: `note_material_in_begin` keeps, per primitive,
+runs of vertices (first vertex index, front and back material) and glEnd hands them to
+the flush, which lights each run with its own material.
 """
 import numbers
 
@@ -225,10 +228,30 @@ _MATERIAL_PNAMES = (E.GL_AMBIENT, E.GL_DIFFUSE, E.GL_SPECULAR, E.GL_EMISSION, E.
                     E.GL_AMBIENT_AND_DIFFUSE, E.GL_COLOR_INDEXES)
 
 
+def _snapshot(lm):
+    return [lm.materials[0].copy(), lm.materials[1].copy()]
+
+
 def _set_material(st, face, pname, params, integer=False):
     check_enum(face, _FACES)
     check_enum(pname, _MATERIAL_PNAMES)
     lm = st.lighting
+    if st.begin_mode is not None:
+        runs = getattr(st, "material_runs", None)
+        if runs is None:
+            # The primitive's vertices so far keep the material current until now.
+            runs = st.material_runs = [(0, _snapshot(lm))]
+        _apply_material(lm, face, pname, params, integer)
+        n = len(st.verts)
+        if runs[-1][0] == n:
+            runs[-1] = (n, _snapshot(lm))
+        else:
+            runs.append((n, _snapshot(lm)))
+        return
+    _apply_material(lm, face, pname, params, integer)
+
+
+def _apply_material(lm, face, pname, params, integer):
     if pname == E.GL_SHININESS:
         s = _values(params, 1)[0]
         if not 0.0 <= s <= 128.0:
@@ -348,7 +371,9 @@ def eye_normals(st, normals, modelview):
     return n
 
 
-def light_vertices(st, v, normals, colors, groups):
+def light_vertices(st, v, normals, colors, groups, material_runs=None):
+    """material_runs: None (the current material for all vertices) or [(first vertex,
+    [front, back] material)] in vertex order from 0, each run lit with its material."""
     from .state import transform
     lm = st.lighting
     eye = np.empty((len(v), 3))
@@ -368,11 +393,20 @@ def light_vertices(st, v, normals, colors, groups):
                                  rows("attenuation", 3), lm.local_viewer)
     colours = rows("ambient", 4), rows("diffuse", 4), rows("specular", 4)
     faces, tracked_rows = _tracked(st)
+    if not material_runs:
+        material_runs = [(0, lm.materials)]
+    ends = [r[0] for r in material_runs[1:]] + [len(v)]
     out = []
     for f in ((0, 1) if lm.two_side else (0,)):
         tracked = tracked_rows if f in faces else ()
-        out.append(CL.shade(nrm, 1.0 if f == 0 else -1.0, lm.materials[f], tracked, colors,
-                            geometry, *colours, lm.model_ambient))
+        parts = []
+        for (a, materials), b in zip(material_runs, ends):
+            if b <= a:
+                continue
+            geo = [(L[a:b], h[a:b], k[a:b]) for L, h, k in geometry]
+            parts.append(CL.shade(nrm[a:b], 1.0 if f == 0 else -1.0, materials[f], tracked, colors[a:b],
+                                  geo, *colours, lm.model_ambient))
+        out.append(np.concatenate(parts) if len(parts) > 1 else parts[0])
     # The tracked material properties keep the last colour they followed.
     for f in faces:
         for row in tracked_rows:

@@ -4,10 +4,13 @@ While a list is being compiled, every gl* call that the spec does not execute at
 (GL 1.5 5.4: list management, Get and Is queries, ReadPixels, PixelStore, Finish, Flush,
 feedback and client state) is recorded instead of run; vertex-level calls (glVertex,
 glColor, glNormal, glTexCoord) are recorded as tokens. glEndList compiles each
-glBegin/glEnd block made only of vertex tokens into arrays, so replaying it hands one
-ready batch to the pipeline rather than repeating a Python call per vertex. Attributes
-a block uses before setting them come from the current state at replay time, and the
-block leaves the current colour, normal and texture coordinates as the C calls would.
+glBegin/glEnd block made only of vertex tokens (glEdgeFlag is one) into arrays, so
+replaying it hands one ready batch to the pipeline rather than repeating a Python call per
+vertex. Attributes a block uses before setting them come from the current state at replay
+time (for the edge flag: both masks are compiled and the current flag picks one), and the
+block leaves the current colour, normal, texture coordinates and edge flag as the C calls
+would. A glBegin/glEnd holding other calls (glMaterial, spec 2.13.2: per vertex) is
+replayed call by call, which gives the same result as immediate mode.
 """
 import numpy as np
 
@@ -27,9 +30,12 @@ class _Block:
 
     def __init__(self, segments):
         self.segments = segments
-        verts, cols, norms, texs, idx, prov = [], [], [], [], [], []
-        edges = []      # polygon edges of the triangles, for glPolygonMode (edge flags: all TRUE)
-        cur = {"color": None, "normal": None, "texcoord": None}
+        from .polygon import edge_masks
+        verts, cols, norms, texs, flags, idx, prov = [], [], [], [], [], [], []
+        # Polygon edges of the triangles (glPolygonMode), with the inherited edge flag TRUE
+        # and FALSE.
+        edges = {True: [], False: []}
+        cur = {"color": None, "normal": None, "texcoord": None, "edge_flag": None}
         self.kind = None
         for mode, tokens in segments:
             start = len(verts)
@@ -39,17 +45,22 @@ class _Block:
                     cols.append(cur["color"])
                     norms.append(cur["normal"])
                     texs.append(cur["texcoord"])
+                    flags.append(cur["edge_flag"])
                 else:
                     cur[kind] = value
-            if mode is not None and len(verts) > start:
-                kind, i, p = decompose(mode, len(verts) - start)
+            n = len(verts) - start
+            if mode is not None and n:
+                kind, i, p = decompose(mode, n)
                 if len(i):
                     self.kind = kind
                     idx.append(i + start)
                     prov.append(p + start)
                     if kind == "triangles":
-                        from .polygon import boundary_edges
-                        edges.append(boundary_edges(mode, len(verts) - start))
+                        f = flags[start:]
+                        for inherited in (True, False):
+                            fl = [inherited if v is None else v for v in f]
+                            edges[inherited].append(edge_masks(mode, n, i, None if all(fl) else fl))
+        self.inherit_edge_flag = any(v is None for v in flags)
         self.final = cur
         self.n = len(verts)
         self.verts = np.array(verts, np.float64).reshape(-1, 4)
@@ -58,7 +69,7 @@ class _Block:
         self.texcoords, self.inherit_texcoord = _column(texs, 4)
         self.idx = np.concatenate(idx).astype(np.int32) if idx else None
         self.prov = np.concatenate(prov).astype(np.int32) if prov else None
-        self.edges = np.concatenate(edges) if edges and len(edges) == len(idx) else None
+        self.edges = {f: np.concatenate(e) if e and len(e) == len(idx) else None for f, e in edges.items()}
 
     def replay(self, st):
         if st.begin_mode is not None:
@@ -80,8 +91,8 @@ class _Block:
                       _fill(self.colors, self.inherit_color, st.color),
                       _fill(self.normals, self.inherit_normal, st.normal),
                       _fill(self.texcoords, self.inherit_texcoord, st.texcoord),
-                      self.idx, self.prov, edges=self.edges)
-        for attr in ("color", "normal", "texcoord"):
+                      self.idx, self.prov, edges=self.edges[bool(st.edge_flag) or not self.inherit_edge_flag])
+        for attr in ("color", "normal", "texcoord", "edge_flag"):
             if self.final[attr] is not None:
                 setattr(st, attr, self.final[attr])
 
@@ -101,7 +112,7 @@ def _fill(arr, inherit, current):
     return out
 
 
-_VERTEX_TOKENS = ("vertex", "color", "normal", "texcoord")
+_VERTEX_TOKENS = ("vertex", "color", "normal", "texcoord", "edge_flag")
 
 
 def _kind_of(mode):
@@ -116,7 +127,8 @@ def _compile(ops):
     """Raw recorded ops -> replay steps: ('call', fn, args), ('attr', name, value), ('block', _Block).
 
     A block is a run of glBegin/glEnd pairs holding only vertex-level calls, of one
-    primitive kind, with only attribute calls (glColor, glNormal, glTexCoord) between them."""
+    primitive kind, with only attribute calls (glColor, glNormal, glTexCoord, glEdgeFlag)
+    between them."""
     steps = []
     run = []          # (mode or None, tokens) segments of the block being gathered
     run_kind = None
@@ -142,7 +154,7 @@ def _compile(ops):
                 run.append((op[2][0], [(o[0], o[1]) for o in ops[k + 1:end]]))
                 k = end + 1
                 continue
-        if run and op[0] in ("color", "normal", "texcoord"):
+        if run and op[0] in ("color", "normal", "texcoord", "edge_flag"):
             run.append((None, [(op[0], op[1])]))
             k += 1
             continue

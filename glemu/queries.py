@@ -11,6 +11,7 @@ from . import enums as E
 from . import fog as _fog
 from . import pixels as _pixels
 from . import attrib as _attrib
+from . import arrays as _arrays
 from . import texture as _texture
 from ._call import Fail, check_enum, gl_call
 from .state import MAX_STACK, MAX_VIEWPORT_DIM
@@ -141,6 +142,7 @@ for _p in _pixels.TRANSFER_DEFAULTS:
 # Texturing and fog (glemu/texture.py, glemu/fog.py).
 _GETTERS.update({
     E.GL_TEXTURE_BINDING_2D: ("i", lambda st: (_texture.texture_state(st).bound,)),
+    E.GL_TEXTURE_BINDING_1D: ("i", lambda st: (_texture.texture_state(st).bound_1d,)),
     E.GL_MAX_TEXTURE_SIZE: ("i", lambda st: (_texture.MAX_TEXTURE_SIZE,)),
     E.GL_FOG_MODE: ("i", lambda st: (_fog.fog_state(st).mode,)),
     E.GL_FOG_DENSITY: ("f", lambda st: (_fog.fog_state(st).density,)),
@@ -157,6 +159,8 @@ _GETTERS.update({
     E.GL_ATTRIB_STACK_DEPTH: ("i", lambda st: (_attrib.attrib_stack_depth(st),)),
     E.GL_MAX_ATTRIB_STACK_DEPTH: ("i", lambda st: (_attrib.MAX_ATTRIB_STACK_DEPTH,)),
 })
+# Vertex arrays and the client attribute stack (glemu/arrays.py).
+_GETTERS.update(_arrays.GETTERS)
 for _cap in list(__import__("glemu.state", fromlist=["CAPABILITIES"]).CAPABILITIES):
     _GETTERS.setdefault(_cap, ("b", (lambda c: lambda st: (st.enabled[c],))(_cap)))
 
@@ -223,6 +227,8 @@ glGetBoolean = glGetBooleanv
 
 @gl_call(kind="read", immediate=True)
 def glIsEnabled(st, cap):
+    if cap in _arrays.CLIENT_CAPS:
+        return np.uint8(_arrays.client_enabled(st, cap))
     if cap not in st.enabled:
         raise Fail(E.GL_INVALID_ENUM)
     return np.uint8(st.enabled[cap])

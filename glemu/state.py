@@ -303,7 +303,13 @@ class GLState:
                 self.flush()
             self._clip_projection = proj
         self._pending_kind = kind
-        if self.enabled[E.GL_TEXTURE_2D] and getattr(self, "render_mode", E.GL_RENDER) == E.GL_RENDER:
+        if self.enabled[E.GL_TEXTURE_GEN_S] or self.enabled[E.GL_TEXTURE_GEN_T] or \
+                self.enabled[E.GL_TEXTURE_GEN_R] or self.enabled[E.GL_TEXTURE_GEN_Q]:
+            from . import texgen     # generated coordinates replace the current ones (2.10.4)
+            texcoords = texgen.generate(self, verts, normals, texcoords, self.stacks[E.GL_MODELVIEW][-1],
+                                        texgen.generating(self))
+        if (self.enabled[E.GL_TEXTURE_2D] or self.enabled[E.GL_TEXTURE_1D]) and \
+                getattr(self, "render_mode", E.GL_RENDER) == E.GL_RENDER:
             tm = self.stacks[E.GL_TEXTURE][-1]
             if not np.array_equal(tm, _IDENTITY):
                 # Texture coordinates go through the texture matrix of their vertex's time.
@@ -339,7 +345,7 @@ class GLState:
         if self.enabled[E.GL_LIGHTING]:
             from .lighting import light_vertices
             normals = _stack(batches, 2, 3)
-            attrs = light_vertices(self, v, normals, colors, groups)
+            attrs = light_vertices(self, v, normals, colors, groups, getattr(self, "pending_material_runs", None))
         if attrs is None:
             # Colours are clamped per vertex, before rasterization (GL 1.x colour clamping).
             attrs = np.clip(colors, 0.0, 1.0)
@@ -356,13 +362,13 @@ class GLState:
         if self.render_mode == E.GL_FEEDBACK:
             from .feedback import feedback_batch   # here: feedback imports _call, which imports us
             tex = transform(_stack(batches, 3, 4), self.stacks[E.GL_TEXTURE][-1])
-            feedback_batch(self, ps, kind, clip, attrs, idx, prov, tex)
+            edges = _edge_masks(batches) if kind == "triangles" else None
+            feedback_batch(self, ps, kind, clip, attrs, idx, prov, tex, edges)
             return
         attrs = self._texture_fog_columns(ps, attrs, batches, v, groups)
         if kind == "triangles" and self.polygon_mode != (E.GL_FILL, E.GL_FILL):
-            from .polygon import ALL_EDGES, draw_polygons
-            edges = np.concatenate([np.full(len(b[6]), ALL_EDGES, np.uint8) if b[8] is None else b[8]
-                                    for b in batches])
+            from .polygon import draw_polygons
+            edges = _edge_masks(batches)
             self.each_draw_buffer(lambda color: draw_polygons(self, fb, ps, color, clip, attrs, idx, prov, edges))
         elif kind == "triangles":
             self.each_draw_buffer(lambda color: pipeline.draw_triangles(fb, ps, color, clip, attrs, idx, prov))
@@ -394,6 +400,13 @@ class GLState:
 
 
 _IDENTITY = np.eye(4)
+
+
+def _edge_masks(batches):
+    """The per-triangle polygon edge masks of triangle batches (glemu/polygon.py)."""
+    from .polygon import ALL_EDGES
+    return np.concatenate([np.full(len(b[6]), ALL_EDGES, np.uint8) if b[8] is None else b[8]
+                           for b in batches])
 
 
 def _stack(batches, field, width):

@@ -1,6 +1,13 @@
-"""Texture objects and 2D texturing: glGenTextures, glBindTexture, glDeleteTextures,
-glIsTexture, glTexImage2D, glTexSubImage2D, glCopyTexImage2D, glTexParameter*, glTexEnv*,
-glGetTexParameter*, gluBuild2DMipmaps.
+"""Texture objects, 1D and 2D texturing: glGenTextures, glBindTexture, glDeleteTextures,
+glIsTexture, glTexImage1D/2D, glTexSubImage1D/2D, glCopyTexImage1D/2D,
+glCopyTexSubImage1D/2D, glTexParameter*, glTexEnv*, glGetTexParameter*,
+glGetTexLevelParameter*, gluBuild2DMipmaps.
+
+Each level is stored as given, border texels included (GL 1.1 3.8: a border of 1 makes
+an image of 2^n + 2 texels); a 1D level is one row. When both GL_TEXTURE_2D and
+GL_TEXTURE_1D are enabled, 2D wins (3.8.15). llvmpipe strips borders at upload
+(Mesa's StripTextureBorder: it drops the border texels and reports border 0); glemu
+keeps them and filters with them as the spec says.
 
 Images are unpacked with glemu/pixels.py's unpacking (the glPixelStore unpack state and
 the pixel transfer operations), reduced to the internal format's base format and stored
@@ -40,8 +47,13 @@ ENV_MODES = {E.GL_MODULATE: T.MODULATE, E.GL_DECAL: T.DECAL, E.GL_REPLACE: T.REP
 
 
 class TextureObject:
-    def __init__(self):
-        self.levels = {}          # level -> (h, w, 4) float32
+    def __init__(self, target=None):
+        self.target = target      # GL_TEXTURE_1D or _2D once first bound
+        self.levels = {}          # level -> (h, w, 4) float32, border texels included
+        self.level_base = {}
+        self.level_format = {}
+        self.level_border = {}
+        self.priority = 1.0
         self.internal_format = 1
         self.base = T.BASE_LUMINANCE
         self.min_filter = E.GL_NEAREST_MIPMAP_LINEAR
@@ -53,21 +65,34 @@ class TextureObject:
     def touched(self):
         self._packed = None
 
+    def one_d(self):
+        return self.target == E.GL_TEXTURE_1D
+
+    def inner_size(self, level):
+        """(height, width) of a level without its border (height 1 for 1D)."""
+        img = self.levels[level]
+        b = self.level_border.get(level, 0)
+        return (1 if self.one_d() else img.shape[0] - 2 * b), img.shape[1] - 2 * b
+
     def complete_levels(self):
-        """The levels sampling uses, or None when the texture is not complete."""
+        """The level numbers sampling uses, or None when the texture is not complete
+        (GL 1.1 3.8.9: each level half the last, same border and base format)."""
         base = self.levels.get(0)
         if base is None or base.shape[0] == 0 or base.shape[1] == 0:
             return None
+        if self.inner_size(0)[1] == 0 or self.inner_size(0)[0] == 0:
+            return None
         if self.min_filter in (E.GL_NEAREST, E.GL_LINEAR):
-            return [base]
-        out = [base]
-        h, w = base.shape[:2]
+            return [0]
+        out = [0]
+        h, w = self.inner_size(0)
         while h > 1 or w > 1:
             h, w = max(h // 2, 1), max(w // 2, 1)
-            lev = self.levels.get(len(out))
-            if lev is None or lev.shape[:2] != (h, w) or self.level_base.get(len(out)) != self.base:
+            k = len(out)
+            if (k not in self.levels or self.inner_size(k) != (h, w) or self.level_base.get(k) != self.base
+                    or self.level_border.get(k) != self.level_border.get(0)):
                 return None
-            out.append(lev)
+            out.append(k)
         return out
 
     def pack(self):
@@ -77,10 +102,12 @@ class TextureObject:
             if lv is None:
                 self._packed = False
             else:
-                sizes = [a.shape[0] * a.shape[1] for a in lv]
+                imgs = [self.levels[k] for k in lv]
+                sizes = [a.shape[0] * a.shape[1] for a in imgs]
                 offs = np.cumsum([0] + sizes[:-1])
-                table = np.array([(o, a.shape[1], a.shape[0]) for o, a in zip(offs, lv)], np.int64)
-                tex = np.concatenate([a.reshape(-1) for a in lv]).astype(np.float32)
+                table = np.array([(o, *self.inner_size(k)[::-1], self.level_border.get(k, 0), self.one_d())
+                                  for o, k in zip(offs, lv)], np.int64)
+                tex = np.concatenate([a.reshape(-1) for a in imgs]).astype(np.float32)
                 self._packed = (tex, table)
         return self._packed or None
 
@@ -94,21 +121,20 @@ def texture_state(st):
 
 
 class TextureState:
+    """Names 1, 2, ... are shared by both targets; name 0 is a default object per target."""
+
     def __init__(self):
-        self.objects = {0: _new_object()}
-        self.bound = 0
+        self.objects = {0: TextureObject(E.GL_TEXTURE_2D)}
+        self.default_1d = TextureObject(E.GL_TEXTURE_1D)
+        self.bound = 0            # GL_TEXTURE_BINDING_2D
+        self.bound_1d = 0         # GL_TEXTURE_BINDING_1D
         self.env_mode = E.GL_MODULATE
         self.env_color = (0.0, 0.0, 0.0, 0.0)
 
-    def current(self):
+    def current(self, target=E.GL_TEXTURE_2D):
+        if target == E.GL_TEXTURE_1D:
+            return self.default_1d if self.bound_1d == 0 else self.objects[self.bound_1d]
         return self.objects[self.bound]
-
-
-def _new_object():
-    o = TextureObject()
-    o.level_base = {}
-    o.level_format = {}
-    return o
 
 
 def apply_pipeline_state(st, ps):
@@ -117,10 +143,14 @@ def apply_pipeline_state(st, ps):
     ts = texture_state(st)
     i, f = ps.i, ps.f
     f[S.F_TEX_ENV_COLOR:S.F_TEX_ENV_COLOR + 4] = ts.env_color
-    if not st.enabled[E.GL_TEXTURE_2D]:
-        return False
-    obj = ts.current()
-    packed = obj.pack()
+    # 2D takes precedence over 1D; an incomplete texture leaves the next target (as Mesa).
+    obj = packed = None
+    for target in (E.GL_TEXTURE_2D, E.GL_TEXTURE_1D):
+        if st.enabled[target]:
+            obj = ts.current(target)
+            packed = obj.pack()
+            if packed is not None:
+                break
     if packed is None:
         return False
     ps.tex, ps.tex_levels = packed
@@ -129,7 +159,7 @@ def apply_pipeline_state(st, ps):
     i[S.I_TEX_MIN_FILTER] = FILTERS[obj.min_filter]
     i[S.I_TEX_MAG_FILTER] = MAG_FILTERS[obj.mag_filter]
     i[S.I_TEX_WRAP_S] = WRAPS[obj.wrap_s]
-    i[S.I_TEX_WRAP_T] = WRAPS[obj.wrap_t]
+    i[S.I_TEX_WRAP_T] = WRAPS[E.GL_REPEAT if obj.one_d() else obj.wrap_t]
     i[S.I_TEX_ENV_MODE] = ENV_MODES[ts.env_mode]
     i[S.I_TEX_LEVELS] = len(packed[1])
     f[S.F_TEX_BORDER:S.F_TEX_BORDER + 4] = obj.border_color
@@ -157,13 +187,20 @@ def glGenTextures(st, n):
 @gl_call()
 def glBindTexture(st, target, texture):
     check_enum(target, (E.GL_TEXTURE_2D, E.GL_TEXTURE_1D))
-    if target != E.GL_TEXTURE_2D:
-        return      # 1D textures are not implemented: recorded nowhere
     ts = texture_state(st)
     texture = int(texture)
-    if texture not in ts.objects:
-        ts.objects[texture] = _new_object()
-    ts.bound = texture
+    if texture != 0:
+        obj = ts.objects.get(texture)
+        if obj is None:
+            obj = ts.objects[texture] = TextureObject(target)
+        elif obj.target is None:
+            obj.target = target
+        elif obj.target != target:
+            raise Fail(E.GL_INVALID_OPERATION)     # a name keeps the target it was first bound to
+    if target == E.GL_TEXTURE_1D:
+        ts.bound_1d = texture
+    else:
+        ts.bound = texture
 
 
 @gl_call(immediate=True)
@@ -183,6 +220,8 @@ def glDeleteTextures(st, *args):
         getattr(ts, "reserved", set()).discard(t)
         if ts.bound == t:
             ts.bound = 0     # deleting the bound texture binds 0 (3.8.12)
+        if ts.bound_1d == t:
+            ts.bound_1d = 0
 
 
 @gl_call(kind="read", immediate=True)
@@ -192,6 +231,9 @@ def glIsTexture(st, texture):
 
 
 # --- images --------------------------------------------------------------------------------
+_TARGETS = (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D)
+
+
 def _power_of_two(n):
     return n > 0 and n & (n - 1) == 0
 
@@ -223,8 +265,9 @@ def _to_base(rgba, base):
     return out
 
 
-def _check_image(target, level, internalformat, width, height, border, format, type):
-    if target != E.GL_TEXTURE_2D:
+def _check_image(target, targets, level, internalformat, width, height, border, format, type):
+    """GL 1.1 3.8.1 errors; width and height include the border (2^n + 2 * border)."""
+    if target not in targets:
         raise Fail(E.GL_INVALID_ENUM)
     if format is not None:
         check_enum(format, _IMAGE_FORMATS)
@@ -233,12 +276,22 @@ def _check_image(target, level, internalformat, width, height, border, format, t
         raise Fail(E.GL_INVALID_VALUE)
     if level < 0 or level > MAX_LEVEL or border not in (0, 1):
         raise Fail(E.GL_INVALID_VALUE)
-    if border == 1:
-        raise Fail(E.GL_INVALID_VALUE)     # texture borders are not implemented
-    if not (width == 0 or _power_of_two(width)) or not (height == 0 or _power_of_two(height)):
-        raise Fail(E.GL_INVALID_VALUE)     # GL 1.1: 2^n + 2 * border
-    if width > MAX_TEXTURE_SIZE or height > MAX_TEXTURE_SIZE:
-        raise Fail(E.GL_INVALID_VALUE)
+    for n in (width, height):
+        inner = n - 2 * border
+        if not (inner == 0 or _power_of_two(inner)) or inner > MAX_TEXTURE_SIZE:
+            raise Fail(E.GL_INVALID_VALUE)
+
+
+def _store_level(obj, level, internalformat, border, rgba):
+    base = BASE_FORMATS[internalformat]
+    if level == 0:
+        obj.internal_format = internalformat
+        obj.base = base
+    obj.levels[level] = _to_base(rgba, base)
+    obj.level_base[level] = base
+    obj.level_format[level] = internalformat
+    obj.level_border[level] = int(border)
+    obj.touched()
 
 
 def glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels):
@@ -251,21 +304,54 @@ def glTexImage2D(target, level, internalformat, width, height, border, format, t
 
 
 def _glTexImage2D(st, target, level, internalformat, width, height, border, format, type, rgba):
-    _check_image(target, level, internalformat, width, height, border, format, type)
-    obj = texture_state(st).current()
-    base = BASE_FORMATS[internalformat]
+    _check_image(target, (E.GL_TEXTURE_2D,), level, internalformat, width, height, border, format, type)
     if rgba is None:
         rgba = np.zeros((int(height), int(width), 4))   # a NULL image: contents undefined
-    if level == 0:
-        obj.internal_format = internalformat
-        obj.base = base
-    obj.levels[level] = _to_base(rgba, base)
-    obj.level_base[level] = base
-    obj.level_format[level] = internalformat
-    obj.touched()
+    _store_level(texture_state(st).current(target), level, internalformat, border, rgba)
 
 
 _glTexImage2D = _compiled(_glTexImage2D, "state")
+
+
+def glTexImage1D(target, level, internalformat, width, border, format, type, pixels):
+    st = _state_now()
+    rgba = None
+    if st is not None:
+        rgba = _image_rgba(st, width, 1, format, type, pixels)
+    return _glTexImage1D(target, level, internalformat, width, border, format, type, rgba)
+
+
+def _glTexImage1D(st, target, level, internalformat, width, border, format, type, rgba):
+    # A 1D image has no border rows: its "height" is 1 + 2 * border for the size check only.
+    _check_image(target, (E.GL_TEXTURE_1D,), level, internalformat, width, 1 + 2 * border, border, format, type)
+    if rgba is None:
+        rgba = np.zeros((1, int(width), 4))
+    _store_level(texture_state(st).current(target), level, internalformat, border, rgba)
+
+
+_glTexImage1D = _compiled(_glTexImage1D, "state")
+
+
+def _sub_region(obj, level, xoffset, yoffset, width, height):
+    """The stored slice a sub-image writes; offsets count from the image's inner corner, so
+    a border texel is at -1 (GL 1.1 3.8.2: -b <= offset, offset + size <= size - b)."""
+    img = obj.levels.get(level)
+    if img is None:
+        raise Fail(E.GL_INVALID_OPERATION)
+    b = obj.level_border[level]
+    bt = 0 if obj.one_d() else b
+    h, w = img.shape[:2]
+    if (width < 0 or height < 0 or xoffset < -b or yoffset < -bt or xoffset + width > w - b
+            or yoffset + height > h - bt):
+        raise Fail(E.GL_INVALID_VALUE)
+    return slice(yoffset + bt, yoffset + bt + height), slice(xoffset + b, xoffset + b + width)
+
+
+def _write_sub(obj, level, rows, cols, rgba):
+    img = obj.levels[level].copy()
+    img[rows, cols] = _to_base(rgba, obj.level_base[level])
+    obj.levels[level] = img
+    obj.touched()
 
 
 def glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type, pixels):
@@ -277,73 +363,111 @@ def glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type
 
 
 def _glTexSubImage2D(st, target, level, xoffset, yoffset, width, height, format, type, rgba):
-    if target != E.GL_TEXTURE_2D:
-        raise Fail(E.GL_INVALID_ENUM)
+    check_enum(target, (E.GL_TEXTURE_2D,))
     check_enum(format, _IMAGE_FORMATS)
     check_enum(type, _TYPES)
-    obj = texture_state(st).current()
-    img = obj.levels.get(level)
-    if img is None:
-        raise Fail(E.GL_INVALID_OPERATION)
-    h, w = img.shape[:2]
-    if width < 0 or height < 0 or xoffset < 0 or yoffset < 0 or xoffset + width > w or yoffset + height > h:
-        raise Fail(E.GL_INVALID_VALUE)
-    if rgba is None or width == 0 or height == 0:
-        return
-    img = img.copy()
-    img[yoffset:yoffset + height, xoffset:xoffset + width] = _to_base(rgba, obj.level_base[level])
-    obj.levels[level] = img
-    obj.touched()
+    obj = texture_state(st).current(target)
+    rows, cols = _sub_region(obj, level, int(xoffset), int(yoffset), int(width), int(height))
+    if rgba is not None and width > 0 and height > 0:
+        _write_sub(obj, level, rows, cols, rgba)
 
 
 _glTexSubImage2D = _compiled(_glTexSubImage2D, "state")
 
 
-@gl_call(kind="read")
-def glCopyTexImage2D(st, target, level, internalformat, x, y, width, height, border):
-    """The image is read from the read buffer as glCopyPixels reads it (pixel transfer applies)."""
-    _check_image(target, level, internalformat, width, height, border, None, None)
+def glTexSubImage1D(target, level, xoffset, width, format, type, pixels):
+    st = _state_now()
+    rgba = None
+    if st is not None:
+        rgba = _image_rgba(st, width, 1, format, type, pixels)
+    return _glTexSubImage1D(target, level, xoffset, width, format, type, rgba)
+
+
+def _glTexSubImage1D(st, target, level, xoffset, width, format, type, rgba):
+    check_enum(target, (E.GL_TEXTURE_1D,))
+    check_enum(format, _IMAGE_FORMATS)
+    check_enum(type, _TYPES)
+    obj = texture_state(st).current(target)
+    rows, cols = _sub_region(obj, level, int(xoffset), 0, int(width), 1)
+    if rgba is not None and width > 0:
+        _write_sub(obj, level, rows, cols, rgba)
+
+
+_glTexSubImage1D = _compiled(_glTexSubImage1D, "state")
+
+
+def _read_rgba(st, x, y, width, height):
+    """A rectangle of the read buffer as float64 RGBA, as glCopyPixels reads it (pixel
+    transfer applies); pixels outside the window are undefined (here black)."""
     buf = st.read_color_buffer()
     fb = st.ctx.fb
-    rgba = np.zeros((int(height), int(width), 4))
+    x, y, width, height = int(x), int(y), int(width), int(height)
+    rgba = np.zeros((height, width, 4))
     rgba[..., 3] = 1.0
-    x0, y0 = max(int(x), 0), max(int(y), 0)
-    x1, y1 = min(int(x) + int(width), fb.width), min(int(y) + int(height), fb.height)
+    x0, y0 = max(x, 0), max(y, 0)
+    x1, y1 = min(x + width, fb.width), min(y + height, fb.height)
     if x0 < x1 and y0 < y1:
         part = buf[y0:y1, x0:x1].astype(np.float64) / 255.0
-        rgba[y0 - int(y):y1 - int(y), x0 - int(x):x1 - int(x), :part.shape[2]] = part
+        rgba[y0 - y:y1 - y, x0 - x:x1 - x, :part.shape[2]] = part
         if fb.alpha_bits == 0:
             rgba[..., 3] = 1.0
-    rgba = _color_transfer(st, rgba)
     st.changed()
-    obj = texture_state(st).current()
-    base = BASE_FORMATS[internalformat]
-    if level == 0:
-        obj.internal_format = internalformat
-        obj.base = base
-    obj.levels[level] = _to_base(rgba, base)
-    obj.level_base[level] = base
-    obj.level_format[level] = internalformat
-    obj.touched()
+    return _color_transfer(st, rgba)
+
+
+@gl_call(kind="read")
+def glCopyTexImage2D(st, target, level, internalformat, x, y, width, height, border):
+    _check_image(target, (E.GL_TEXTURE_2D,), level, internalformat, width, height, border, None, None)
+    rgba = _read_rgba(st, x, y, width, height)
+    _store_level(texture_state(st).current(target), level, internalformat, border, rgba)
+
+
+@gl_call(kind="read")
+def glCopyTexImage1D(st, target, level, internalformat, x, y, width, border):
+    _check_image(target, (E.GL_TEXTURE_1D,), level, internalformat, width, 1 + 2 * border, border, None, None)
+    rgba = _read_rgba(st, x, y, width, 1)
+    _store_level(texture_state(st).current(target), level, internalformat, border, rgba)
+
+
+@gl_call(kind="read")
+def glCopyTexSubImage2D(st, target, level, xoffset, yoffset, x, y, width, height):
+    check_enum(target, (E.GL_TEXTURE_2D,))
+    obj = texture_state(st).current(target)
+    rows, cols = _sub_region(obj, level, int(xoffset), int(yoffset), int(width), int(height))
+    if width > 0 and height > 0:
+        _write_sub(obj, level, rows, cols, _read_rgba(st, x, y, width, height))
+
+
+@gl_call(kind="read")
+def glCopyTexSubImage1D(st, target, level, xoffset, x, y, width):
+    check_enum(target, (E.GL_TEXTURE_1D,))
+    obj = texture_state(st).current(target)
+    rows, cols = _sub_region(obj, level, int(xoffset), 0, int(width), 1)
+    if width > 0:
+        _write_sub(obj, level, rows, cols, _read_rgba(st, x, y, width, 1))
 
 
 # --- parameters ----------------------------------------------------------------------------
+_PARAM_ATTRS = {E.GL_TEXTURE_MIN_FILTER: "min_filter", E.GL_TEXTURE_MAG_FILTER: "mag_filter",
+                E.GL_TEXTURE_WRAP_S: "wrap_s", E.GL_TEXTURE_WRAP_T: "wrap_t"}
+
+
 def _set_param(st, target, pname, values):
-    if target != E.GL_TEXTURE_2D:
-        raise Fail(E.GL_INVALID_ENUM)
-    obj = texture_state(st).current()
+    check_enum(target, _TARGETS)
+    obj = texture_state(st).current(target)
     if pname == E.GL_TEXTURE_BORDER_COLOR:
         obj.border_color = tuple(min(max(float(c), 0.0), 1.0) for c in values[:4])
         obj.touched()
         return
-    v = int(values[0])
+    if pname == E.GL_TEXTURE_PRIORITY:
+        obj.priority = min(max(float(values[0]), 0.0), 1.0)
+        return
     table = {E.GL_TEXTURE_MIN_FILTER: FILTERS, E.GL_TEXTURE_MAG_FILTER: MAG_FILTERS,
              E.GL_TEXTURE_WRAP_S: WRAPS, E.GL_TEXTURE_WRAP_T: WRAPS}
     check_enum(pname, table)
+    v = int(values[0])
     check_enum(v, table[pname])
-    attr = {E.GL_TEXTURE_MIN_FILTER: "min_filter", E.GL_TEXTURE_MAG_FILTER: "mag_filter",
-            E.GL_TEXTURE_WRAP_S: "wrap_s", E.GL_TEXTURE_WRAP_T: "wrap_t"}[pname]
-    setattr(obj, attr, v)
+    setattr(obj, _PARAM_ATTRS[pname], v)
     obj.touched()
 
 
@@ -367,6 +491,8 @@ def glTexParameteriv(st, target, pname, params):
     v = np.atleast_1d(np.asarray(params, np.float64))
     if pname == E.GL_TEXTURE_BORDER_COLOR:
         v = v / 2147483647.0       # integer colours map [-2^31, 2^31 - 1] to [-1, 1]
+    elif pname == E.GL_TEXTURE_PRIORITY:
+        v = v / 2147483647.0       # a priority is a colour-like value too (6.1.2)
     _set_param(st, target, pname, v)
 
 
@@ -381,27 +507,36 @@ def glGetTexParameterfv(st, target, pname):
 
 
 def _get_param(st, target, pname, as_int):
-    if target != E.GL_TEXTURE_2D:
-        raise Fail(E.GL_INVALID_ENUM)
-    obj = texture_state(st).current()
+    check_enum(target, _TARGETS)
+    obj = texture_state(st).current(target)
     if pname == E.GL_TEXTURE_BORDER_COLOR:
         v = np.array(obj.border_color)
         return (np.rint(v * 2147483647.0).astype(np.int64) if as_int else v)
-    attr = {E.GL_TEXTURE_MIN_FILTER: "min_filter", E.GL_TEXTURE_MAG_FILTER: "mag_filter",
-            E.GL_TEXTURE_WRAP_S: "wrap_s", E.GL_TEXTURE_WRAP_T: "wrap_t"}
-    check_enum(pname, attr)
-    v = getattr(obj, attr[pname])
+    if pname == E.GL_TEXTURE_PRIORITY:
+        return int(np.rint(obj.priority * 2147483647.0)) if as_int else obj.priority
+    if pname == E.GL_TEXTURE_RESIDENT:
+        return 1 if as_int else 1.0      # every texture is resident
+    check_enum(pname, _PARAM_ATTRS)
+    v = getattr(obj, _PARAM_ATTRS[pname])
     return v if as_int else float(v)
 
 
-@gl_call(kind="read", immediate=True)
-def glGetTexLevelParameteriv(st, target, level, pname):
-    """Width, height, internal format and border of one level (0 for a level never given)."""
-    if target != E.GL_TEXTURE_2D:
-        raise Fail(E.GL_INVALID_ENUM)
+# Component sizes per base format (stored as 8 bits): GL_TEXTURE_{RED..INTENSITY}_SIZE.
+_SIZE_COMPONENTS = {
+    E.GL_TEXTURE_RED_SIZE: (T.BASE_RGB, T.BASE_RGBA), E.GL_TEXTURE_GREEN_SIZE: (T.BASE_RGB, T.BASE_RGBA),
+    E.GL_TEXTURE_BLUE_SIZE: (T.BASE_RGB, T.BASE_RGBA),
+    E.GL_TEXTURE_ALPHA_SIZE: (T.BASE_ALPHA, T.BASE_LUMINANCE_ALPHA, T.BASE_RGBA),
+    E.GL_TEXTURE_LUMINANCE_SIZE: (T.BASE_LUMINANCE, T.BASE_LUMINANCE_ALPHA),
+    E.GL_TEXTURE_INTENSITY_SIZE: (T.BASE_INTENSITY,)}
+
+
+def _level_param(st, target, level, pname):
+    """Width, height (border included), internal format, border and component sizes of one
+    level (0, and format 1, for a level never given)."""
+    check_enum(target, _TARGETS)
     if level < 0 or level > MAX_LEVEL:
         raise Fail(E.GL_INVALID_VALUE)
-    obj = texture_state(st).current()
+    obj = texture_state(st).current(target)
     img = obj.levels.get(level)
     if pname == E.GL_TEXTURE_WIDTH:
         return 0 if img is None else img.shape[1]
@@ -410,8 +545,20 @@ def glGetTexLevelParameteriv(st, target, level, pname):
     if pname == E.GL_TEXTURE_INTERNAL_FORMAT:
         return obj.level_format.get(level, 1)
     if pname == E.GL_TEXTURE_BORDER:
-        return 0
+        return obj.level_border.get(level, 0)
+    if pname in _SIZE_COMPONENTS:
+        return 8 if img is not None and obj.level_base[level] in _SIZE_COMPONENTS[pname] else 0
     raise Fail(E.GL_INVALID_ENUM)
+
+
+@gl_call(kind="read", immediate=True)
+def glGetTexLevelParameteriv(st, target, level, pname):
+    return _level_param(st, target, level, pname)
+
+
+@gl_call(kind="read", immediate=True)
+def glGetTexLevelParameterfv(st, target, level, pname):
+    return float(_level_param(st, target, level, pname))
 
 
 # --- environment ---------------------------------------------------------------------------

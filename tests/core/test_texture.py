@@ -10,7 +10,7 @@ from core import texture as T
 
 def _pack(levels):
     offs = np.cumsum([0] + [a.shape[0] * a.shape[1] for a in levels[:-1]])
-    table = np.array([(o, a.shape[1], a.shape[0]) for o, a in zip(offs, levels)], np.int64)
+    table = np.array([(o, a.shape[1], a.shape[0], 0, 0) for o, a in zip(offs, levels)], np.int64)
     return np.concatenate([a.reshape(-1) for a in levels]).astype(np.float32), table
 
 
@@ -96,3 +96,49 @@ def test_env_intensity_blend():
     env = np.array([1.0, 0.0, 0.0, 1.0])
     r, g, b, a = T.tex_env(T.BLEND, T.BASE_INTENSITY, 0.5, 0.5, 0.5, 0.5, t, env)
     assert (r, g, b, a) == pytest.approx((0.625, 0.375, 0.375, 0.625))
+
+
+def _ref_bordered(stored, s, t, linear, wrap):
+    """The reference for an image with a border of 1: the inner image as _ref_level sees
+    it, except that CLAMP's LINEAR neighbours outside it are the border texels."""
+    inner = stored[1:-1, 1:-1]
+    if wrap != T.CLAMP or not linear:
+        return _ref_level(inner, s, t, linear, wrap, wrap, None)
+    h, w = inner.shape[:2]
+    s, t = min(max(s, 0.0), 1.0), min(max(t, 0.0), 1.0)
+    u, v = s * w - 0.5 + 1, t * h - 0.5 + 1        # stored coordinates
+    i0, j0 = math.floor(u), math.floor(v)
+    a, b = u - i0, v - j0
+    return ((1 - a) * (1 - b) * stored[j0, i0] + a * (1 - b) * stored[j0, i0 + 1]
+            + (1 - a) * b * stored[j0 + 1, i0] + a * b * stored[j0 + 1, i0 + 1])
+
+
+@pytest.mark.parametrize("wrap", [T.REPEAT, T.CLAMP, T.CLAMP_TO_EDGE])
+@pytest.mark.parametrize("linear", [False, True])
+def test_sample_level_with_border(wrap, linear):
+    rng = np.random.default_rng(2)
+    stored = rng.random((6, 10, 4)).astype(np.float32)        # 4 x 8 inside a border of 1
+    tex = stored.reshape(-1)
+    lv = np.array([(0, 8, 4, 1, 0)], np.int64)
+    border_color = np.array([9.0, 9.0, 9.0, 9.0])          # must never be read with a border
+    out = np.zeros(4)
+    for s, t in rng.uniform(-1.5, 2.5, (300, 2)):
+        T.sample_level(tex, lv, 0, s, t, linear, wrap, wrap, border_color, out)
+        assert np.allclose(out, _ref_bordered(stored, s, t, linear, wrap), atol=1e-6), (s, t)
+
+
+@pytest.mark.parametrize("border", [0, 1])
+@pytest.mark.parametrize("wrap", [T.REPEAT, T.CLAMP, T.CLAMP_TO_EDGE])
+def test_one_d_ignores_t(border, wrap):
+    """A 1D level (one row, border texels only at its ends): t and wrap_t never matter."""
+    rng = np.random.default_rng(3)
+    row = rng.random((1, 8 + 2 * border, 4)).astype(np.float32)
+    lv = np.array([(0, 8, 1, border, 1)], np.int64)
+    bc = np.array([0.5, 0.25, 0.75, 1.0])
+    out, ref = np.zeros(4), np.zeros(4)
+    for s in rng.uniform(-1.5, 2.5, 50):
+        T.sample_level(row.reshape(-1), lv, 0, s, 0.5, True, wrap, T.REPEAT, bc, ref)
+        for t in (-7.3, 0.0, 0.99, 1.0, 3.6):
+            for wrap_t in (T.REPEAT, T.CLAMP, T.CLAMP_TO_EDGE):
+                T.sample_level(row.reshape(-1), lv, 0, s, t, True, wrap, wrap_t, bc, out)
+                assert np.allclose(out, ref), (s, t, wrap_t)

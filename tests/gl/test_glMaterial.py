@@ -99,7 +99,7 @@ def test_terms_of_the_lighting_equation():
 
 
 def test_allowed_between_begin_and_end():
-    # Recorded for the whole primitive (see glemu/lighting.py).
+    # Before the first vertex: it applies to all of the primitive's vertices.
     new_ctx()
     glEnable(GL_LIGHTING)
     glEnable(GL_LIGHT0)
@@ -113,3 +113,58 @@ def test_allowed_between_begin_and_end():
         glEnd()
         assert glGetError() == GL_NO_ERROR
     assert tuple(read_rgba()[8, 8][:3]) == (0, 255, 0)
+
+
+def _lit_points(calls_between):
+    """Points at pixels (2, 8), (6, 8), (10, 8), (14, 8) lit by LIGHT0 (along +z), normal
+    tilted so that n.L = n.h = 0.8; calls_between[k]() runs before point k, inside glBegin."""
+    new_ctx()
+    glEnable(GL_LIGHTING)
+    glEnable(GL_LIGHT0)
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, (0, 0, 0, 1))
+    glMaterialfv(GL_FRONT, GL_AMBIENT, (0, 0, 0, 1))
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, (0, 0, 0, 1))
+    glNormal3f(0.0, 0.6, 0.8)
+    glBegin(GL_POINTS)
+    for k, call in enumerate(calls_between):
+        call()
+        glVertex2f(-1 + (2 + 4 * k + 0.5) / 8, (8.5 / 8) - 1)
+    glEnd()
+    return [tuple(read_rgba()[8, 2 + 4 * k][:3]) for k in range(len(calls_between))]
+
+
+def test_material_inside_begin_applies_to_the_following_vertices():
+    # Spec 2.13.2: the current material changes for the vertices after the call.
+    nothing = lambda: None   # noqa: E731
+    red = lambda: glMaterialfv(GL_FRONT, GL_DIFFUSE, (1, 0, 0, 1))   # noqa: E731
+    green = lambda: glMaterialfv(GL_FRONT, GL_DIFFUSE, (0, 1, 0, 1))   # noqa: E731
+    got = _lit_points([nothing, red, nothing, green])
+    assert got == [(0, 0, 0), (204, 0, 0), (204, 0, 0), (0, 204, 0)]
+    assert tuple(glGetMaterialfv(GL_FRONT, GL_DIFFUSE)) == (0, 1, 0, 1)   # the last one stays
+
+
+def test_shininess_and_specular_inside_begin():
+    # Specular term (n.h)^s * s_cm: 0.8^1 = 0.8, 0.8^10 = 0.107 (Mesa 22's llvmpipe crashes
+    # on GL_SHININESS inside glBegin/glEnd, so this is checked against the formula only).
+    def spec(s):
+        return lambda: (glMaterialfv(GL_FRONT, GL_SPECULAR, (1, 1, 1, 1)), glMaterialf(GL_FRONT, GL_SHININESS, s))
+    got = _lit_points([spec(1.0), spec(10.0), lambda: glMaterialfv(GL_FRONT, GL_SPECULAR, (0, 0, 1, 1))])
+    assert got == [(204, 204, 204), (27, 27, 27), (0, 0, 27)]
+
+
+def test_color_material_inside_begin_follows_each_vertex():
+    new_ctx()
+    glEnable(GL_LIGHTING)
+    glEnable(GL_LIGHT0)
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, (0, 0, 0, 1))
+    glColorMaterial(GL_FRONT, GL_DIFFUSE)
+    glEnable(GL_COLOR_MATERIAL)
+    glNormal3f(0.0, 0.0, 1.0)
+    glBegin(GL_POINTS)
+    for k, c in enumerate(((1, 0, 0), (0, 1, 0), (0, 0, 1))):
+        glColor3f(*c)
+        glMaterialfv(GL_FRONT, GL_EMISSION, (0, 0, 0.2 * k, 1))
+        glVertex2f(-1 + (2 + 4 * k + 0.5) / 8, (8.5 / 8) - 1)
+    glEnd()
+    got = [tuple(read_rgba()[8, 2 + 4 * k][:3]) for k in range(3)]
+    assert got == [(255, 0, 0), (0, 255, 51), (0, 0, 255)]

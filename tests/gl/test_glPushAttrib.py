@@ -80,6 +80,13 @@ def test_groups_are_independent():
                                   glEnable(GL_CLIP_PLANE1), glEnable(GL_NORMALIZE)),
      lambda: glGetIntegerv(GL_MATRIX_MODE) == GL_MODELVIEW and np.allclose(glGetClipPlane(GL_CLIP_PLANE1), 0)
      and not glIsEnabled(GL_CLIP_PLANE1) and not glIsEnabled(GL_NORMALIZE)),
+    ("GL_TEXTURE_BIT", lambda: (glEnable(GL_TEXTURE_1D), glEnable(GL_TEXTURE_GEN_Q), glBindTexture(GL_TEXTURE_2D, 7),
+                                glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL),
+                                glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP)),
+     lambda: not glIsEnabled(GL_TEXTURE_1D) and not glIsEnabled(GL_TEXTURE_GEN_Q)
+     and glGetIntegerv(GL_TEXTURE_BINDING_2D) == 0
+     and glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE) == GL_MODULATE
+     and glGetTexGeniv(GL_S, GL_TEXTURE_GEN_MODE) == GL_EYE_LINEAR),
 ])
 @pytest.mark.parametrize("all_bits", [False, True])
 def test_group_restored(bit, change, check, all_bits):
@@ -107,3 +114,40 @@ def test_errors_leave_stack_and_inside_begin():
         glEnd()
         assert glGetError() == GL_INVALID_OPERATION
     assert glGetIntegerv(GL_ATTRIB_STACK_DEPTH) == 0
+
+
+def test_texture_bit_saves_bound_objects_parameters_not_images():
+    """Table 6.15/6.16: the bindings and the bound objects' filters, wraps, border colour
+    and priority are saved, as are texgen planes; images are not."""
+    new_ctx(2, 2)
+    glBindTexture(GL_TEXTURE_2D, 3)
+    glBindTexture(GL_TEXTURE_1D, 4)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP)
+    glTexGenfv(GL_T, GL_OBJECT_PLANE, (1, 2, 3, 4))
+    glPushAttrib(GL_TEXTURE_BIT)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST)
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, (1, 0, 1, 0))
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, 0.5)
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR)
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, bytes(4))
+    glTexGenfv(GL_T, GL_OBJECT_PLANE, (0, 0, 0, 1))
+    glBindTexture(GL_TEXTURE_2D, 5)
+    glBindTexture(GL_TEXTURE_1D, 0)
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP)     # texture 5: not saved
+    glPopAttrib()
+    assert glGetIntegerv(GL_TEXTURE_BINDING_2D) == 3
+    assert glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S) == GL_CLAMP
+    assert glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER) == GL_LINEAR
+    assert np.allclose(glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR), 0)
+    assert glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY) == 1.0
+    assert glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH) == 1      # the image stays
+    assert glGetTexParameteriv(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER) == GL_NEAREST_MIPMAP_LINEAR
+    assert np.allclose(glGetTexGenfv(GL_T, GL_OBJECT_PLANE), (1, 2, 3, 4))
+    glBindTexture(GL_TEXTURE_2D, 5)
+    assert glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T) == GL_CLAMP
+    # a texture deleted after the push is not brought back
+    glPushAttrib(GL_TEXTURE_BIT)
+    glDeleteTextures([5])
+    glPopAttrib()
+    assert glGetIntegerv(GL_TEXTURE_BINDING_2D) == 0 and not glIsTexture(5)

@@ -262,3 +262,105 @@ def test_invalid_raster_position_gives_no_pixel_token(px):
     glRasterPos2f(40, 3)   # outside the 16x16 view volume
     n, fb = feedback(lambda: glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, np.zeros(4, np.uint8)), GL_2D)
     assert n == 0
+
+
+# ---- glPolygonMode in feedback (spec 3.5.4 then 5.3) -----------------------------------
+SQUARE = ((2, 2, 0), (10, 2, 0), (10, 10, 0), (2, 10, 0))
+R, L, P = GL_LINE_RESET_TOKEN, GL_LINE_TOKEN, GL_POINT_TOKEN
+
+
+def _records(n, fb, vsize=2):
+    out, i = [], 0
+    while i < n:
+        t = int(fb[i])
+        k = 2 if t in (R, L) else 1
+        out.append((t, [tuple(fb[i + 1 + vsize * j:i + 1 + vsize * (j + 1)]) for j in range(k)]))
+        i += 1 + vsize * k
+    return out
+
+
+def _polygon(mode, flags=None, vs=SQUARE):
+    def draw():
+        glBegin(mode)
+        for k, v in enumerate(vs):
+            if flags is not None:
+                glEdgeFlag(flags[k])
+            glVertex3f(*v)
+        glEnd()
+        glEdgeFlag(GL_TRUE)
+    return draw
+
+
+def test_line_mode_reports_the_polygon_edges(px):
+    # Mesa's order for a quad: the closing edge first, then around (the first a RESET).
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)
+    n, fb = feedback(_polygon(GL_QUADS), GL_2D)
+    a, b, c, d = ((x, y) for x, y, _ in SQUARE)
+    assert _records(n, fb) == [(R, [d, a]), (L, [a, b]), (L, [b, c]), (L, [c, d])]
+    # A polygon: its edges in order from the first vertex; no fan diagonal.
+    n, fb = feedback(_polygon(GL_POLYGON), GL_2D)
+    assert _records(n, fb) == [(R, [a, b]), (L, [b, c]), (L, [c, d]), (L, [d, a])]
+
+
+def test_point_mode_reports_the_vertices(px):
+    glPolygonMode(GL_FRONT_AND_BACK, GL_POINT)
+    n, fb = feedback(_polygon(GL_QUADS), GL_2D)
+    a, b, c, d = ((x, y) for x, y, _ in SQUARE)
+    assert _records(n, fb) == [(P, [a]), (P, [d]), (P, [b]), (P, [c])]
+
+
+def test_edge_flags_remove_edges_and_points(px):
+    # The FALSE flag of vertex 1 removes the edge 1 -> 2 (and vertex 1 in point mode). The
+    # RESET goes to the first reported line of the polygon. (Mesa 22 reports nothing at all
+    # for a glBegin using glEdgeFlag: a Mesa bug; this is the spec's result.)
+    a, b, c, d = ((x, y) for x, y, _ in SQUARE)
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)
+    n, fb = feedback(_polygon(GL_POLYGON, (True, False, True, True)), GL_2D)
+    assert _records(n, fb) == [(R, [a, b]), (L, [c, d]), (L, [d, a])]
+    n, fb = feedback(_polygon(GL_QUADS, (False, True, True, True)), GL_2D)
+    assert _records(n, fb) == [(R, [d, a]), (L, [b, c]), (L, [c, d])]
+    glPolygonMode(GL_FRONT_AND_BACK, GL_POINT)
+    n, fb = feedback(_polygon(GL_QUADS, (True, False, True, True)), GL_2D)
+    assert _records(n, fb) == [(P, [a]), (P, [d]), (P, [c])]
+
+
+def test_edge_flags_in_a_display_list(px):
+    glNewList(1, GL_COMPILE)
+    _polygon(GL_TRIANGLES, (True, True, False), SQUARE[:3])()
+    glEndList()
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)
+    n, fb = feedback(lambda: glCallList(1), GL_2D)
+    a, b, c = ((x, y) for x, y, _ in SQUARE[:3])
+    assert _records(n, fb) == [(R, [a, b]), (L, [b, c])]
+
+
+def test_clipped_polygon_in_line_mode_keeps_the_inside_of_its_edges(px):
+    # The cut along the view volume's face is no edge (as Mesa); the rest is clipped.
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)
+    n, fb = feedback(_polygon(GL_TRIANGLES, vs=((2, 2, 0), (24, 2, 0), (2, 10, 0))), GL_2D)
+    recs = _records(n, fb)
+    assert [r[0] for r in recs] == [R, L, L]
+    assert recs[0][1] == [(2, 10), (2, 2)]
+    assert recs[1][1] == [(2, 2), (16, 2)]
+    np.testing.assert_allclose(recs[2][1], [(16, 10 - 8 * 14 / 22), (2, 10)], atol=1e-5)
+    glPolygonMode(GL_FRONT_AND_BACK, GL_POINT)
+    n, fb = feedback(_polygon(GL_TRIANGLES, vs=((2, 2, 0), (24, 2, 0), (2, 10, 0))), GL_2D)
+    recs = _records(n, fb)
+    assert recs[0][1] == [(2, 2)] and recs[2][1] == [(2, 10)]
+    np.testing.assert_allclose(recs[1][1], [(16, 10 - 8 * 14 / 22)], atol=1e-5)
+
+
+def test_per_face_modes_and_culling(px):
+    # Front faces as lines, back faces filled: each polygon keeps its own record kind.
+    glPolygonMode(GL_FRONT, GL_LINE)
+    ccw = [(2, 2, 0), (10, 2, 0), (2, 10, 0)]
+    cw = [ccw[0], ccw[2], ccw[1]]
+    n, fb = feedback(_polygon(GL_TRIANGLES, vs=ccw + cw + ccw), GL_2D)
+    tokens, i = [], 0
+    while i < n:
+        tokens.append(int(fb[i]))
+        i += 2 + 2 * int(fb[i + 1]) if fb[i] == GL_POLYGON_TOKEN else 5
+    assert tokens == [R, L, L, GL_POLYGON_TOKEN, R, L, L]
+    glEnable(GL_CULL_FACE)
+    n, fb = feedback(_polygon(GL_TRIANGLES, vs=ccw + cw + ccw), GL_2D)
+    assert n == 6 * 5 and list(fb[0:n:5]) == [R, L, L, R, L, L]

@@ -86,3 +86,20 @@ def test_wrap_and_filter(wrap, filt):
             return np.where((i < 0) | (i > 1), 128.0, tex[np.clip(i, 0, 1)])
         want = (1 - a) * fetch(i0) + a * fetch(i0 + 1)
     assert np.abs(got - want).max() <= 1, (got, np.rint(want))
+
+
+def test_priority_resident_and_1d_target():
+    new_ctx(2, 2)
+    assert glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY) == 1.0
+    assert glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_RESIDENT) == 1
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, 0.25)
+    assert glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY) == 0.25
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY, [3.0])      # clamped to [0, 1]
+    assert glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_PRIORITY) == 1.0
+    # the 1D target has its own (default) object
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR)
+    glTexParameterfv(GL_TEXTURE_1D, GL_TEXTURE_BORDER_COLOR, (0.5, 0.5, 0.5, 0.5))
+    assert glGetTexParameteriv(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER) == GL_LINEAR
+    assert glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER) == GL_NEAREST_MIPMAP_LINEAR
+    assert np.allclose(glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR), 0)
+    assert_raises_gl(GL_INVALID_ENUM, glGetTexParameteriv, GL_TEXTURE_ENV, GL_TEXTURE_MIN_FILTER)

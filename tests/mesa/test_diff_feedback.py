@@ -301,3 +301,144 @@ def test_user_clip_plane_polygon_equals_mesa():
         _clip_plane(g)
         prim("GL_TRIANGLE_FAN", FAN, RGB)(g)
     compare_regions(scene)
+
+
+# ---- glPolygonMode in feedback ---------------------------------------------------------
+# Polygons in GL_LINE mode come back as line records of their boundary edges, in GL_POINT
+# mode as point records of the vertices starting them (spec 3.5.4 happens before feedback's
+# rasterization stand-in, 5.3). The order and the RESET tokens are the implementation's;
+# glemu follows Mesa's (glemu/polygon.py mesa_order), so these streams compare exactly,
+# RESET tokens included (each polygon's first line is GL_LINE_RESET_TOKEN in Mesa).
+# Not compared: edge flags (Mesa 22's feedback drops every polygon of a glBegin that uses
+# glEdgeFlag: no records at all; tests/gl/test_glFeedbackBuffer.py checks the spec's).
+
+def parse_raw(values, n, type):
+    """[(token, vertices)] keeping GL_LINE_RESET_TOKEN apart."""
+    vs = SIZES[type]
+    out, i = [], 0
+    while i < n:
+        t = int(values[i])
+        i += 1
+        k = {POINT: 1, LINE: 2, RESET: 2}.get(t)
+        if t == POLYGON:
+            k = int(values[i])
+            i += 1
+        out.append((t, values[i:i + k * vs].reshape(k, vs).astype(np.float64)))
+        i += k * vs
+    assert i == n
+    return out
+
+
+def compare_exact(scene, type=0x0603):
+    (nm, vm), (ng, vg) = run_both(scene, type)
+    assert nm > 0, "Mesa gave no feedback: the scene is wrong"
+    assert ng == nm, f"value count: glemu {ng}, Mesa {nm}"
+    rm, rg = parse_raw(vm, nm, type), parse_raw(vg, ng, type)
+    assert [r[0] for r in rg] == [r[0] for r in rm]
+    for a, b in zip(rg, rm):
+        assert_vertices_close(a[1], b[1], type)
+
+
+SQUARE = [(-0.5, -0.5, 0.1), (0.5, -0.45, 0.2), (0.55, 0.5, -0.3), (-0.45, 0.55, 0.0)]
+PENTAGON = [(0, -0.6, 0.1), (0.6, -0.2, 0.3), (0.4, 0.5, -0.2), (-0.4, 0.5, 0.0), (-0.6, -0.2, 0.4)]
+POLYGON_MODE_PRIMS = {
+    "triangles": ("GL_TRIANGLES", SQUARE[:3] + [SQUARE[0]] + SQUARE[2:]),
+    "strip": ("GL_TRIANGLE_STRIP", [SQUARE[0], SQUARE[1], SQUARE[3], SQUARE[2]]),
+    "fan": ("GL_TRIANGLE_FAN", PENTAGON),
+    "quads": ("GL_QUADS", SQUARE + [(x * 0.5, y * 0.5 + 0.2, z) for x, y, z in SQUARE]),
+    "quad_strip": ("GL_QUAD_STRIP", [(-0.5, -0.5, 0), (-0.45, 0.5, 0.1), (0, -0.5, 0.2), (0.05, 0.5, 0.3),
+                                     (0.5, -0.45, 0.4), (0.55, 0.5, 0.5)]),
+    "polygon": ("GL_POLYGON", PENTAGON),
+    "triangle_polygon": ("GL_POLYGON", PENTAGON[:3]),
+}
+
+
+@requires_mesa
+@pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
+@pytest.mark.parametrize("name", list(POLYGON_MODE_PRIMS))
+def test_polygon_mode_stream_equals_mesa(name, mode):
+    prim_mode, verts = POLYGON_MODE_PRIMS[name]
+
+    def scene(g):
+        g.glPolygonMode(g.GL_FRONT_AND_BACK, getattr(g, mode))
+        prim(prim_mode, verts, RGB)(g)
+        prim(prim_mode, [(x * 0.8, y * 0.8 - 0.1, z) for x, y, z in verts], RGB[::-1])(g)
+    compare_exact(scene)
+
+
+@requires_mesa
+@pytest.mark.parametrize("cull", [None, "GL_BACK"])
+def test_polygon_mode_per_face_equals_mesa(cull):
+    """Front faces as lines, back faces as points (a strip alternates its winding on
+    screen here), under flat shading; 4D_COLOR_TEXTURE carries the texture coordinates."""
+    def scene(g):
+        g.glPolygonMode(g.GL_FRONT, g.GL_LINE)
+        g.glPolygonMode(g.GL_BACK, g.GL_POINT)
+        g.glShadeModel(g.GL_FLAT)
+        if cull:
+            g.glEnable(g.GL_CULL_FACE)
+            g.glCullFace(getattr(g, cull))
+        prim("GL_TRIANGLE_STRIP", FAN, RGB)(g)
+        prim("GL_QUADS", SQUARE, RGB)(g)
+    compare_exact(scene, 0x0604)
+
+
+@requires_mesa
+def test_polygon_mode_fill_back_equals_mesa():
+    def scene(g):
+        g.glPolygonMode(g.GL_FRONT, g.GL_LINE)
+        g.glPolygonMode(g.GL_BACK, g.GL_FILL)
+        prim("GL_TRIANGLES", [FAN[0], FAN[1], FAN[2], FAN[0], FAN[2], FAN[1], FAN[0], FAN[3], FAN[4]], RGB)(g)
+    compare_exact(scene)
+
+
+@requires_mesa
+@pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
+def test_polygon_mode_clipped_equals_mesa(mode):
+    """Polygons cut by the view volume: Mesa clips the triangle and draws no edge along the
+    volume's faces (its NVIDIA-like rule); glemu clips each edge as a line, which leaves the
+    same pieces. Mesa's order after clipping follows its re-fanned clip polygon, so the
+    records are compared as sets (lines as unordered pairs)."""
+    def scene(g):
+        g.glPolygonMode(g.GL_FRONT_AND_BACK, getattr(g, mode))
+        prim("GL_TRIANGLES", [(-0.5, -0.5, 0), (1.5, -0.5, 0), (0.5, 0.5, 0)], RGB)(g)
+        prim("GL_QUADS", [(-0.5, -0.5, 0), (1.5, -0.5, 0.2), (1.5, 0.5, 0.4), (-0.5, 0.5, 0)], RGB)(g)
+        prim("GL_POLYGON", [(x * 2.5, y * 2.5, z) for x, y, z in PENTAGON], RGB)(g)
+
+    (nm, vm), (ng, vg) = run_both(scene)
+    assert nm > 0
+
+    def records(values, n):
+        out = set()
+        for t, v in parse(values, n, 0x0603):
+            rows = sorted(tuple(np.round(r, 3)) for r in v)
+            out.add((t, tuple(rows)))
+        return out
+    assert records(vg, ng) == records(vm, nm)
+
+
+@requires_mesa
+@pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
+def test_polygon_mode_user_clip_plane_equals_mesa(mode):
+    """A triangle cut by a user clip plane is reported as its clipped polygon: the cut is
+    an edge, its end vertices are points; a cut triangle comes out in Mesa's order (the
+    clipped polygon's edges from its first vertex; its points 1, 0, 2, 3)."""
+    def one(g):
+        _clip_plane(g)
+        g.glPolygonMode(g.GL_FRONT_AND_BACK, getattr(g, mode))
+        prim("GL_TRIANGLES", [(-0.5, -0.5, 0), (0.6, -0.4, 0.2), (0.1, 0.6, -0.1)], RGB)(g)
+    compare_exact(one)
+
+    def several(g):
+        _clip_plane(g)
+        g.glPolygonMode(g.GL_FRONT_AND_BACK, getattr(g, mode))
+        prim("GL_TRIANGLE_FAN", FAN, RGB)(g)
+        # (Not a quad: Mesa clips the triangles of a quad one by one, cut along 1-3, glemu
+        # along 0-2, so the cut edge is split at a different point: the split is the
+        # implementation's.)
+        prim("GL_TRIANGLES", SQUARE[:3], RGB)(g)
+    (nm, vm), (ng, vg) = run_both(several)
+
+    def records(values, n):
+        return {(t, tuple(sorted(tuple(np.round(r, 3)) for r in v))) for t, v in parse(values, n, 0x0603)}
+    assert records(vg, ng) == records(vm, nm)

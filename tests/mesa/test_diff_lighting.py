@@ -373,3 +373,93 @@ def test_lit_lines_and_points_use_front_colour():
     # The back colour (blue) never shows on a line or point.
     c = mesa.color.astype(int)
     assert not (c[..., 2] > c[..., 0] + 30).any()
+
+
+def _material_strip(gl, faces=("GL_FRONT",), shininess=False):
+    """A quad strip whose material changes between vertices (inside glBegin/glEnd).
+    shininess: the specular colour too; "both": and GL_SHININESS, which makes Mesa 22's
+    llvmpipe crash (segmentation fault) when it changes inside glBegin/glEnd, so only the
+    glemu unit tests (tests/gl/test_glMaterial.py) use it."""
+    colours = [(0.9, 0.1, 0.1, 1.0), (0.1, 0.9, 0.1, 0.5), (0.1, 0.1, 0.9, 1.0), (0.9, 0.9, 0.1, 0.8)]
+    gl.glBegin(gl.GL_QUAD_STRIP)
+    for i in range(9):
+        x = -1.6 + 0.4 * i
+        if i % 2 == 0:
+            for face in faces:
+                gl.glMaterialfv(getattr(gl, face), gl.GL_DIFFUSE, colours[(i // 2) % 4])
+                if shininess:
+                    gl.glMaterialfv(getattr(gl, face), gl.GL_SPECULAR, (0.9, 0.9, 0.9, 1.0))
+                    if shininess == "both":
+                        gl.glMaterialf(getattr(gl, face), gl.GL_SHININESS, 4.0 + 20.0 * i)
+        for y in (-0.7, 0.7):
+            gl.glNormal3f(0.3 * math.sin(i), y * 0.4, 1.0)
+            gl.glVertex3f(x, y, 0.0)
+        if i == 4:
+            gl.glMaterialfv(getattr(gl, faces[0]), gl.GL_EMISSION, (0.2, 0.0, 0.3, 1.0))
+    gl.glEnd()
+
+
+def _lit(gl):
+    clear(gl)
+    camera(gl)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_NORMALIZE)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.5, 0.8, 1.0, 0.0))
+
+
+@pytest.mark.parametrize("shininess", [False, True])
+def test_material_changes_per_vertex_inside_begin(shininess):
+    """Spec 2.13.2: glMaterial between glBegin and glEnd changes the material of the
+    vertices that follow, so one strip shows several materials, interpolated between."""
+    def scene(gl):
+        _lit(gl)
+        _material_strip(gl, shininess=shininess)
+        # The strip's last material is current afterwards.
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glNormal3f(0, 0, 1)
+        for x, y in ((-1, 0.8), (1, 0.8), (0, 1.3)):
+            gl.glVertex3f(x, y, 0)
+        gl.glEnd()
+    compare(scene, width=W, height=H, color_levels=60, stencil_levels=0)
+
+
+def test_material_per_vertex_two_sided():
+    def scene(gl):
+        _lit(gl)
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+        gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, (0.2, 0.6, 0.9, 1.0))
+        gl.glRotatef(150, 0, 1, 0)     # the strip shows its back
+        _material_strip(gl, faces=("GL_BACK", "GL_FRONT"))
+    compare(scene, width=W, height=H, color_levels=20, stencil_levels=0)
+
+
+def test_color_material_follows_each_vertex_with_material_changes():
+    """GL_COLOR_MATERIAL tracks each vertex's colour (ambient and diffuse) while the
+    glMaterial changes inside the same glBegin set the other properties per vertex."""
+    def scene(gl):
+        _lit(gl)
+        gl.glColorMaterial(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        gl.glBegin(gl.GL_TRIANGLE_STRIP)
+        for i in range(9):
+            gl.glColor3f(0.2 + 0.1 * i, 0.9 - 0.1 * i, 0.5)
+            gl.glMaterialfv(gl.GL_FRONT, gl.GL_EMISSION, (0.05 * i, 0.0, 0.1, 1.0))
+            for y in (-0.7, 0.7):
+                gl.glNormal3f(0.3 * math.sin(i), y * 0.4, 1.0)
+                gl.glVertex3f(-1.6 + 0.4 * i, y, 0.0)
+        gl.glEnd()
+    compare(scene, width=W, height=H, color_levels=50, stencil_levels=0)
+
+
+def test_material_per_vertex_in_display_list():
+    def scene(gl):
+        _lit(gl)
+        gl.glNewList(1, gl.GL_COMPILE)
+        _material_strip(gl, shininess=True)
+        gl.glEndList()
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.5, 0.5, 0.5, 1.0))
+        gl.glCallList(1)
+        gl.glTranslatef(0, 0.3, -1)
+        gl.glCallList(1)
+    compare(scene, width=W, height=H, color_levels=50, stencil_levels=0)

@@ -71,3 +71,43 @@ def test_compile_and_execute_with_state_inside():
         gl.glTranslatef(0.25, 0.2, 0.0)
         gl.glCallList(5)
     compare(scene, stencil=False, depth=False, color_levels=3)
+
+
+def test_edge_flags_in_compiled_lists():
+    """glEdgeFlag inside and before compiled glBegin/glEnd blocks, in line and point
+    polygon mode: the list draws the edges immediate mode would, and the flag a list
+    leaves behind (FALSE here) applies to the next primitive outside it."""
+    def scene(gl):
+        from diffutil import ortho_window
+        ortho_window(gl, 64, 48)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        gl.glStencilOp(gl.GL_INCR, gl.GL_INCR, gl.GL_INCR)
+        gl.glNewList(1, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_POLYGON)
+        for k, v in enumerate(((6.5, 6.5), (30.5, 4.5), (36.5, 24.5), (20.5, 40.5), (4.5, 30.5))):
+            gl.glEdgeFlag(k != 2)
+            gl.glColor3f(0.2 * k, 1.0 - 0.2 * k, 0.5)
+            gl.glVertex2f(v[0] + 0.17, v[1] + 0.09)
+        gl.glEnd()
+        gl.glEdgeFlag(gl.GL_FALSE)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for v in ((40.5, 6.5), (60.5, 8.5), (50.5, 20.5)):
+            gl.glVertex2f(v[0] + 0.17, v[1] + 0.09)
+        gl.glEdgeFlag(gl.GL_TRUE)
+        for v in ((40.5, 26.5), (60.5, 28.5), (50.5, 44.5)):
+            gl.glVertex2f(v[0] + 0.17, v[1] + 0.09)
+        gl.glEnd()
+        gl.glEdgeFlag(gl.GL_FALSE)
+        gl.glEndList()
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        gl.glCallList(1)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_POINT)
+        gl.glPointSize(3.0)
+        gl.glTranslatef(2.0, 1.0, 0.0)
+        gl.glCallList(1)
+        gl.glBegin(gl.GL_QUADS)      # all flags FALSE: nothing
+        for v in ((10.5, 40.5), (30.5, 40.5), (30.5, 46.5), (10.5, 46.5)):
+            gl.glVertex2f(v[0] + 0.17, v[1] + 0.09)
+        gl.glEnd()
+    compare(scene, stencil_levels=3, color_levels=3)

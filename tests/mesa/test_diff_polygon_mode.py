@@ -128,3 +128,32 @@ def test_hidden_line_with_offset(with_offset):
         gl.glColor3f(1.0, 1.0, 1.0)
         box()
     compare(scene, stencil_levels=0, color_levels=2, depth_levels=20, depth_tol=2)
+
+
+@pytest.mark.parametrize("mode", ["GL_POINT", "GL_LINE"])
+def test_polygons_cut_by_the_window(mode):
+    """Polygons crossing the view volume's faces: in point mode the clipped polygon's
+    vertices where a boundary edge enters the volume are drawn too (at the window edge),
+    in line mode the cut along the face is no edge (Mesa; spec 2.13 leaves the edge flags
+    of new vertices open)."""
+    def scene(gl):
+        ortho_window(gl, W, H)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        gl.glStencilOp(gl.GL_INCR, gl.GL_INCR, gl.GL_INCR)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, mode))
+        gl.glPointSize(3.0)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor3f(1.0, 0.5, 0.2)
+        for v in ((20.37, 10.21), (90.3, 20.13), (30.23, 40.39)):
+            gl.glVertex2f(*v)
+        gl.glColor3f(0.2, 0.5, 1.0)
+        for v in ((-10.3, 30.2), (12.13, 25.31), (8.3, 60.7)):
+            gl.glVertex2f(*v)
+        gl.glEnd()
+        gl.glColor3f(0.3, 1.0, 0.3)
+        gl.glBegin(gl.GL_QUADS)
+        for v in ((40.2, -8.3), (58.1, -6.2), (57.33, 12.41), (41.37, 11.23)):
+            gl.glVertex2f(*v)
+        gl.glEnd()
+    compare(scene, stencil_levels=2, color_levels=3)

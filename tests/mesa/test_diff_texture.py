@@ -233,3 +233,137 @@ def test_mipmap_levels(min_f):
     assert (quads <= (12 if linear else 3)).mean() > 0.95, f"quads: {(quads > 3).sum()} pixels differ"
     tol = 40 if linear else 3
     assert (d <= tol).mean() > 0.93, f"{(d > tol).sum()} pixels differ by more than {tol}"
+
+
+# --- 1D textures and borders -----------------------------------------------------------------
+def texture_1d(gl, img, min_f="GL_NEAREST", mag_f="GL_NEAREST", wrap="GL_REPEAT", border=0):
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, img.shape[0], border, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    img.tobytes())
+    gl.glTexParameteri(gl.GL_TEXTURE_1D, gl.GL_TEXTURE_MIN_FILTER, getattr(gl, min_f))
+    gl.glTexParameteri(gl.GL_TEXTURE_1D, gl.GL_TEXTURE_MAG_FILTER, getattr(gl, mag_f))
+    gl.glTexParameteri(gl.GL_TEXTURE_1D, gl.GL_TEXTURE_WRAP_S, getattr(gl, wrap))
+    gl.glTexParameteri(gl.GL_TEXTURE_1D, gl.GL_TEXTURE_WRAP_T, gl.GL_CLAMP)     # must not matter
+    gl.glTexParameterfv(gl.GL_TEXTURE_1D, gl.GL_TEXTURE_BORDER_COLOR, (0.2, 0.9, 0.4, 1.0))
+    gl.glEnable(gl.GL_TEXTURE_1D)
+
+
+@pytest.mark.parametrize("filt", ["GL_NEAREST", "GL_LINEAR"])
+@pytest.mark.parametrize("wrap", ["GL_REPEAT", "GL_CLAMP", "GL_CLAMP_TO_EDGE"])
+def test_1d_filter_wrap(filt, wrap):
+    """An 8-texel 1D texture with s beyond [0, 1] and t far outside it (t is ignored)."""
+    img = checker(8, 1)[0]
+
+    def scene(gl):
+        ortho_window(gl, W, H)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        texture_1d(gl, img, filt, filt, wrap)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+        quad(gl, 0, 0, W, H, -0.61, -2.3, 1.57, 3.1, GRADIENT)
+
+    compare(scene, color_tol=2, color_levels=8, stencil=False)
+
+
+def test_1d_mipmaps_sub_image_and_2d_precedence():
+    """A mipmapped 1D texture minified on a perspective floor; then a 2D texture enabled
+    as well takes precedence on a second quad; glTexSubImage1D changes a texel run."""
+    def scene(gl):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        for lev in range(4):
+            img = checker(8 >> lev, 1, seed=20 + lev)[0]
+            gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+            gl.glTexImage1D(gl.GL_TEXTURE_1D, lev, gl.GL_RGBA, 8 >> lev, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                            img.tobytes())
+        gl.glTexSubImage1D(gl.GL_TEXTURE_1D, 0, 2, 3, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, bytes([250, 5, 120] * 3))
+        gl.glTexParameteri(gl.GL_TEXTURE_1D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST_MIPMAP_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_1D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        gl.glEnable(gl.GL_TEXTURE_1D)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+        ortho_window(gl, W, H)
+        # s runs over 1 texel per pixel for level 0, then 2, 4, 8 per pixel in bands of rows
+        for band in range(4):
+            quad(gl, 0, 6 * band, W, 6 * band + 6, 0.0, 0.0, (W / 8) * (1 << band) + 0.001, 1.0)
+        setup_texture(gl, checker(2, 2, seed=9), env="GL_REPLACE")      # binds and enables 2D
+        quad(gl, 0, 30, W, H, 0, 0, 1, 1)
+
+    compare(scene, color_tol=2, color_levels=8, stencil=False)
+
+
+@pytest.mark.parametrize("case", ["nearest_clamp", "linear_clamp_to_edge", "linear_repeat",
+                                  "linear_clamp_border_as_colour"])
+def test_border_where_llvmpipe_agrees(case):
+    """llvmpipe strips a texture's border at upload (Mesa's StripTextureBorder: the border
+    texels are dropped, GL_TEXTURE_BORDER reads 0) and GL_CLAMP + LINEAR then blends with the
+    border colour; the spec (and glemu) blends with the border texels. The scenes here
+    check the inner texels' addressing where the two cannot differ: NEAREST, CLAMP_TO_EDGE
+    and REPEAT never read the border; for CLAMP + LINEAR the border texels are made equal
+    to the border colour. tests/gl/test_glTexImage2D.py tests the border blend itself."""
+    filt = "GL_NEAREST" if case == "nearest_clamp" else "GL_LINEAR"
+    wrap = {"nearest_clamp": "GL_CLAMP", "linear_clamp_to_edge": "GL_CLAMP_TO_EDGE",
+            "linear_repeat": "GL_REPEAT", "linear_clamp_border_as_colour": "GL_CLAMP"}[case]
+    img = checker(10, 6, seed=31)         # 8 x 4 inside a border of 1
+    bc = np.array([51, 230, 102, 255], np.uint8)
+    if case == "linear_clamp_border_as_colour":
+        img[0, :] = img[-1, :] = bc
+        img[:, 0] = img[:, -1] = bc
+
+    def scene(gl):
+        ortho_window(gl, W, H)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 10, 6, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img.tobytes())
+        for p, v in ((gl.GL_TEXTURE_MIN_FILTER, filt), (gl.GL_TEXTURE_MAG_FILTER, filt),
+                     (gl.GL_TEXTURE_WRAP_S, wrap), (gl.GL_TEXTURE_WRAP_T, wrap)):
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, p, getattr(gl, v))
+        gl.glTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, bc / 255.0)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        quad(gl, 0, 0, W, H, -0.61, -0.33, 1.57, 1.41)
+
+    compare(scene, color_tol=2, color_levels=8, stencil=False)
+
+
+def test_copy_tex_sub_image_2d():
+    """glCopyTexSubImage2D replaces a texel block from the framebuffer, then the texture
+    is drawn over the window."""
+    def scene(gl):
+        ortho_window(gl, W, H)
+        gl.glClearColor(0.1, 0.2, 0.3, 1)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        setup_texture(gl, checker(8, 8, seed=41), env="GL_REPLACE")
+        gl.glDisable(gl.GL_TEXTURE_2D)
+        quad(gl, 2, 3, 5, 6, 0, 0, 1, 1, [(0.9, 0.5, 0.1, 1)] * 4)
+        gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 1, 2, 0, 0, 6, 5)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        quad(gl, 0, 0, W, H, 0, 0, 1, 1)
+
+    compare(scene, color_tol=2, color_levels=8, stencil=False)
+
+
+def test_push_pop_texture_bit():
+    """glPushAttrib(GL_TEXTURE_BIT) saves the enables, the bindings, the bound objects'
+    filters, wraps and border colour, the environment and texgen; what is drawn after the
+    pop shows the saved state (the image changed in between stays changed)."""
+    img = checker(8, 8, seed=51)
+
+    def scene(gl):
+        ortho_window(gl, W, H)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        tex = setup_texture(gl, img, min_f="GL_LINEAR", mag_f="GL_LINEAR", wrap="GL_CLAMP", env="GL_MODULATE")
+        gl.glTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, (0.9, 0.2, 0.1, 1.0))
+        gl.glPushAttrib(gl.GL_TEXTURE_BIT)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, gl.GL_REPEAT)
+        gl.glTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, (0.0, 0.0, 1.0, 1.0))
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+        gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
+        gl.glEnable(gl.GL_TEXTURE_GEN_S)
+        gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 2, 2, 2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes([255] * 16))
+        other = gl.glGenTextures(1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, other)
+        gl.glDisable(gl.GL_TEXTURE_2D)
+        gl.glPopAttrib()
+        assert gl.glGetIntegerv(gl.GL_TEXTURE_BINDING_2D) == tex
+        quad(gl, 0, 0, W, H, -0.3, -0.2, 1.3, 1.2, GRADIENT)
+
+    compare(scene, color_tol=2, color_levels=8, stencil=False)
