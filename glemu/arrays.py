@@ -368,7 +368,8 @@ def _submit(st, snap):
         idx = elements[idx]
         prov = elements[prov]
     st.submit(kind, verts, _filled(colors, st.color, n_rows), _filled(normals, st.normal, n_rows),
-              _filled(texcoords, st.texcoord, n_rows), idx, prov, edges=edges)
+              _filled(texcoords, st.texcoord, n_rows), idx, prov, edges=edges,
+              quads=[(0, len(idx), 0, n_rows, False)] if snap.mode == E.GL_QUADS else None)
 
 
 def _filled(values, current, n):

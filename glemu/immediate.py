@@ -64,7 +64,8 @@ def _decompose(mode, n):
         prov = a + 2
     elif mode == E.GL_QUADS:
         q = ar(0, n - 3, 4)
-        # Split along the 0-2 diagonal, as Mesa does (measured: colours of a four-colour quad).
+        # Split along 0-2, as Mesa does for unclipped draws; glemu/quads.py turns the
+        # quads of clipped draws and display lists to 1-3 at flush, as Mesa does there.
         tris = np.stack([np.stack([q, q + 1, q + 2], axis=1),
                          np.stack([q, q + 2, q + 3], axis=1)], axis=1).reshape(-1, 3)
         prov = np.repeat(q + 3, 2)
@@ -117,15 +118,16 @@ def glEnd(st):
         edges = edge_masks(mode, n, idx, None if all(flags) else flags)
     runs = getattr(st, "material_runs", None)
     st.material_runs = None
+    quads = [(0, len(idx), 0, n, False)] if mode == E.GL_QUADS else None
     if runs is None:
-        st.submit(kind, verts, colors, normals, texcoords, idx, prov, edges=edges)
+        st.submit(kind, verts, colors, normals, texcoords, idx, prov, edges=edges, quads=quads)
         return
     # Materials changed inside: this primitive is lit run by run, alone in its batch (the
     # in-begin glMaterial flushed the batches before it).
     st.flush()
     st.pending_material_runs = runs
     try:
-        st.submit(kind, verts, colors, normals, texcoords, idx, prov, edges=edges)
+        st.submit(kind, verts, colors, normals, texcoords, idx, prov, edges=edges, quads=quads)
         st.flush()
     finally:
         st.pending_material_runs = None
@@ -302,7 +304,20 @@ def glNormal3fv(v):
     glNormal3f(v[0], v[1], v[2])
 
 
-glNormal3d = glNormal3i = glNormal3s = glNormal3b = glNormal3f
+def glNormal3b(x, y, z):
+    # Signed integer normals map to [-1, 1] as signed colours do (GL 1.x table 2.6).
+    glNormal3f(_signed(x, 8), _signed(y, 8), _signed(z, 8))
+
+
+def glNormal3s(x, y, z):
+    glNormal3f(_signed(x, 16), _signed(y, 16), _signed(z, 16))
+
+
+def glNormal3i(x, y, z):
+    glNormal3f(_signed(x, 32), _signed(y, 32), _signed(z, 32))
+
+
+glNormal3d = glNormal3f
 glNormal3dv = glNormal3fv
 
 

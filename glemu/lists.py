@@ -32,6 +32,8 @@ class _Block:
         self.segments = segments
         from .polygon import edge_masks
         verts, cols, norms, texs, flags, idx, prov = [], [], [], [], [], [], []
+        self.quads = []     # GL_QUADS primitives among the triangles (glemu/quads.py)
+        ntris = 0
         # Polygon edges of the triangles (glPolygonMode), with the inherited edge flag TRUE
         # and FALSE.
         edges = {True: [], False: []}
@@ -53,6 +55,9 @@ class _Block:
                 kind, i, p = decompose(mode, n)
                 if len(i):
                     self.kind = kind
+                    if mode == E.GL_QUADS:
+                        self.quads.append((ntris, ntris + len(i), start, start + n, True))
+                    ntris += len(i)
                     idx.append(i + start)
                     prov.append(p + start)
                     if kind == "triangles":
@@ -91,7 +96,8 @@ class _Block:
                       _fill(self.colors, self.inherit_color, st.color),
                       _fill(self.normals, self.inherit_normal, st.normal),
                       _fill(self.texcoords, self.inherit_texcoord, st.texcoord),
-                      self.idx, self.prov, edges=self.edges[bool(st.edge_flag) or not self.inherit_edge_flag])
+                      self.idx, self.prov, edges=self.edges[bool(st.edge_flag) or not self.inherit_edge_flag],
+                      quads=self.quads or None)
         for attr in ("color", "normal", "texcoord", "edge_flag"):
             if self.final[attr] is not None:
                 setattr(st, attr, self.final[attr])

@@ -286,10 +286,11 @@ class GLState:
         return self._mvp
 
     # --- batches -------------------------------------------------------------------------
-    def submit(self, kind, verts, colors, normals, texcoords, indices, provoking, edges=None):
+    def submit(self, kind, verts, colors, normals, texcoords, indices, provoking, edges=None, quads=None):
         """Queue one glBegin/glEnd's vertices with the matrices they go through: lists of
         tuples from immediate mode, or arrays from a compiled display list. edges: for
         triangles, the per-triangle masks of polygon edges (glemu/polygon.py), None: all.
+        quads: where GL_QUADS primitives lie among the triangles (glemu/quads.py).
 
         Consecutive primitives of one kind are drawn together at the next flush, which
         turns all their vertices into arrays and transforms them at once: per primitive,
@@ -315,7 +316,7 @@ class GLState:
                 # Texture coordinates go through the texture matrix of their vertex's time.
                 texcoords = transform(np.asarray(texcoords, np.float64).reshape(-1, 4), tm)
         self._pending.append((verts, colors, normals, texcoords, self.mvp(),
-                              self.stacks[E.GL_MODELVIEW][-1], indices, provoking, edges))
+                              self.stacks[E.GL_MODELVIEW][-1], indices, provoking, edges, quads))
         self._pending_vertices += len(verts)
         if self._pending_vertices >= MAX_PENDING_VERTICES:
             self.flush()
@@ -366,6 +367,9 @@ class GLState:
             feedback_batch(self, ps, kind, clip, attrs, idx, prov, tex, edges)
             return
         attrs = self._texture_fog_columns(ps, attrs, batches, v, groups)
+        if kind == "triangles" and self.polygon_mode == (E.GL_FILL, E.GL_FILL):
+            from .quads import resplit
+            idx = resplit(batches, 9, offsets, idx, clip)
         if kind == "triangles" and self.polygon_mode != (E.GL_FILL, E.GL_FILL):
             from .polygon import draw_polygons
             edges = _edge_masks(batches)

@@ -667,8 +667,6 @@ def _halve(img, integer):
 def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data):
     """All levels down to 1x1 from the image scaled to power-of-two sizes (libGLU's
     closestFit without the proxy checks), each halved from the previous one."""
-    from . import context
-    from .queries import glPixelStorei
     st = _state_now()
     if width < 1 or height < 1:
         return 100901    # GLU_INVALID_VALUE

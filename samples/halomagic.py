@@ -7,11 +7,8 @@ Source: markkilgard/glut, progs/examples/halomagic.c (GLUT 3.7).
     guarantee or warrantee expressed or implied. This program is -not- in the public
     domain.
 
-Differences from the C program, all forced by Python or by what glemu has so far:
+Differences from the C program, all forced by Python:
   - `sizeof(body)` becomes `len(body)` (the vertex count) in makeDinosaur.
-  - Texturing (glTexImage2D, glTexParameteri, gluBuild2DMipmaps) lands with a later piece
-    of issue 3. Until then makeFloorTexture does nothing and drawFloor does not enable
-    GL_TEXTURE_2D (HAVE_TEXTURING below); useTexture is 0 by default, as in C.
   - The GL_EXT_polygon_offset branch is compiled out in C whenever GL_VERSION_1_1 is
     defined (any 1.1 header); it is left out here. -ext then selects MISSING.
   - Escape raises SystemExit (exit(0)); PyOpenGL passes keys as one-byte bytes.
@@ -58,10 +55,6 @@ import sys
 from math import atan, cos, fabs, pi as M_PI, sin, sqrt
 
 from glemu import *
-
-# Texturing lands with a later piece of issue 3 (glTexImage2D, glTexParameteri,
-# gluBuild2DMipmaps); without it the texture code below is skipped.
-HAVE_TEXTURING = "glTexImage2D" in globals()
 
 # Variable controlling various rendering modes.
 stencilReflection, stencilShadow, offsetShadow = 1, 1, 1
@@ -125,10 +118,6 @@ circles = [
 
 
 def makeFloorTexture():
-    if not HAVE_TEXTURING:
-        # Texturing lands with a later piece of issue 3.
-        return
-
     # Setup RGB image for the texture.
     floorTexture = bytearray()
     for t in range(16):
@@ -396,7 +385,7 @@ def drawFloor():
     """Draw a floor (possibly textured)."""
     glDisable(GL_LIGHTING)
 
-    if useTexture and HAVE_TEXTURING:
+    if useTexture:
         glEnable(GL_TEXTURE_2D)
 
     glBegin(GL_QUADS)
@@ -410,7 +399,7 @@ def drawFloor():
     glVertex3fv(floorVertices[3])
     glEnd()
 
-    if useTexture and HAVE_TEXTURING:
+    if useTexture:
         glDisable(GL_TEXTURE_2D)
 
     glEnable(GL_LIGHTING)

@@ -225,9 +225,10 @@ def test_quad_split_crossing_window_edge():
     splits a GL_QUADS quad (v0 v1 v2 v3) into (0 1 2)(0 2 3) while it lies inside the
     window, but into (0 1 3)(1 2 3) once it crosses a window edge (its clipping path), so
     with non-linear corner colours the same quad changes colour by up to ~240 steps when
-    moved partly off-screen; glemu always splits (0 1 2)(0 2 3). Both are conformant: this
-    test holds both to the spec's guarantee (every pixel a convex combination of the four
-    corner colours, to 1 step) and glemu to its consistent split (to 1 step of exact)."""
+    moved partly off-screen. glemu splits as llvmpipe does (glemu/quads.py;
+    tests/mesa/test_diff_quads.py has the other cases): this test holds both to the spec's
+    guarantee (every pixel a convex combination of the four corner colours, to 1 step),
+    glemu to the (0 1 3)(1 2 3) interpolation (to 1 step of exact) and to Mesa's colours."""
     corners = [(-10.0, 3.0), (58.0, 9.0), (50.0, 45.0), (3.0, 38.0)]      # crosses x = 0
     cols = np.array([(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 0)], float)
 
@@ -248,7 +249,7 @@ def test_quad_split_crossing_window_edge():
 
     mesa = mesa_only(scene)
     ours = None if MESA_ONLY else glemu_only(scene)
-    compare(scene, stencil_levels=2, color=False, depth=False)       # coverage bit for bit
+    compare(scene, stencil_levels=2, depth=False)
     lo, hi = cols.min(axis=0) * 255 - 1, cols.max(axis=0) * 255 + 1
     for name, buf in (("mesa", mesa), ("glemu", ours)):
         if buf is None:
@@ -256,13 +257,13 @@ def test_quad_split_crossing_window_edge():
         c = buf.color[buf.stencil == 1][:, :3].astype(float)
         assert ((c >= lo) & (c <= hi)).all(), f"{name}: a colour outside the corners' convex hull"
     if ours is not None:
-        # glemu: (0 1 2)(0 2 3), perspective-free so barycentric in window space
+        # glemu: (0 1 3)(1 2 3), perspective-free so barycentric in window space
         ys, xs = np.nonzero(ours.stencil == 1)
         P = np.array(corners)
         bad = 0
         for y, x in zip(ys[::7], xs[::7]):
             p = np.array([x + 0.5, y + 0.5])
-            for tri in ((0, 1, 2), (0, 2, 3)):
+            for tri in ((0, 1, 3), (1, 2, 3)):
                 A = P[list(tri)]
                 l = np.linalg.solve(np.array([A[1] - A[0], A[2] - A[0]]).T, p - A[0])
                 L = np.array([1 - l.sum(), *l])
@@ -270,7 +271,7 @@ def test_quad_split_crossing_window_edge():
                     want = L @ cols[list(tri)] * 255
                     bad += int(np.abs(ours.color[y, x, :3] - want).max() > 1)
                     break
-        assert bad == 0, f"glemu: {bad} sampled pixels are not the (0 1 2)(0 2 3) interpolation"
+        assert bad == 0, f"glemu: {bad} sampled pixels are not the (0 1 3)(1 2 3) interpolation"
 
 
 def test_perspective_correct_colour():
