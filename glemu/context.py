@@ -24,6 +24,9 @@ class Context:
         self.fb = Framebuffer(width, height, color_buffers=2 if double else 1,
                               alpha_bits=alpha_bits, ds_format=ds_format, accum_bits=accum_bits)
         self.state = GLState(self)
+        # Called after glFlush/glFinish: the window system's view of a finished picture
+        # (glemu/glut captures single-buffered windows drawn outside their display callback).
+        self.on_flush = None
 
     @property
     def width(self):

@@ -258,12 +258,14 @@ def glAccum(st, op, value):
 
 @gl_call(kind="read", immediate=True)
 def glFinish(st):
-    pass
+    if st.ctx.on_flush is not None:
+        st.ctx.on_flush()
 
 
 @gl_call(kind="read", immediate=True)
 def glFlush(st):
-    pass
+    if st.ctx.on_flush is not None:
+        st.ctx.on_flush()
 
 
 __all__ = sorted(

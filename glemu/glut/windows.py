@@ -53,6 +53,7 @@ def glutCreateWindow(title):
     y = _state.init_y if _state.init_y >= 0 else 0
     win = _Window(slot + 1, _text(title), x, y, width, height, visual, treat_as_single, ctx)
     _state.windows[slot] = win
+    ctx.on_flush = lambda: _flushed(win)
     _put_work(win, "map")
     _set_window(win)
     return win.num
@@ -179,6 +180,14 @@ def glutPostWindowRedisplay(win):
     if window is None:
         _fatal("glutPostWindowRedisplay called with bogus window.")
     _post_redisplay(window)
+
+
+def _flushed(win):
+    # A single-buffered window shows what is drawn as it is drawn: a glFlush or glFinish
+    # outside its display callback (a program drawing from idle or a timer) shows a frame,
+    # as a swap does for a double-buffered one.
+    if not win.double and _state.in_main_loop and _state.in_display is not win and win.alive:
+        _capture(win)
 
 
 def glutSwapBuffers():

@@ -270,6 +270,41 @@ def test_swap_outside_display_is_a_frame(tmp_path):
     assert reds == [26, 26, 51, 76]
 
 
+def test_flush_outside_display_is_a_frame_of_a_single_buffered_window(tmp_path):
+    window(GLUT_RGB | GLUT_SINGLE, size=(4, 4))
+    n = []
+
+    def idle():
+        n.append(1)
+        glClearColor(0.1 * len(n), 0.0, 0.0, 1.0)
+        glClear(GL_COLOR_BUFFER_BIT)
+        glFlush() if len(n) % 2 else glFinish()
+
+    def display():
+        glFlush()        # inside the display callback: the frame is taken when it returns
+
+    glutDisplayFunc(display)
+    glutIdleFunc(idle)
+    glut.configure_headless(frames=4, output=str(tmp_path / "{frame}.png"))
+    glutMainLoop()
+    run = glut.last_run()
+    assert run.reason == "frames" and len(run.frames) == 4 and run.ticks < 10
+    reds = [int(np.asarray(Image.open(tmp_path / f"{i}.png"))[0, 0, 0]) for i in range(4)]
+    # As test_swap_outside_display_is_a_frame: idle's flush, the first display, then idle's.
+    assert reds == [26, 26, 51, 76]
+
+
+def test_flush_of_a_double_buffered_window_is_not_a_frame(tmp_path):
+    window(GLUT_RGB | GLUT_DOUBLE, size=(4, 4))
+    glutDisplayFunc(lambda: glutSwapBuffers())
+    glutIdleFunc(lambda: glFlush())
+    glut.configure_headless(frames=2, output=None, max_ticks=50)
+    glutMainLoop()
+    run = glut.last_run()
+    # Only the first display shows a picture: the back buffer's flushes are not seen.
+    assert run.reason == "max_ticks" and len(run.frames) == 1
+
+
 def test_default_output_name_and_environment_config(monkeypatch, tmp_path):
     window(name="/some/dir/prog.py")
     glutDisplayFunc(lambda: None)
