@@ -3,6 +3,7 @@ stubbed, once through glemu and once through PyOpenGL on Mesa (sample_scene, run
 or run as a program through the headless GLUT (run_headless)."""
 import pathlib
 import runpy
+import types
 
 import numpy as np
 import pytest
@@ -23,13 +24,20 @@ _KEEP = ("glutInit", "glutGet", "glutSwapBuffers", "glutLayerGet")
 
 def _pyopengl_shapes():
     """GLUT 3.7's shapes as glemu.glut.shapes builds them, drawn through PyOpenGL (GLUT cannot
-    open a window on OSMesa; freeglut's own shapes are not GLUT 3.7's)."""
+    open a window on OSMesa; freeglut's own shapes are not GLUT 3.7's): libGLU's quadrics,
+    and glemu's quadric emission helper sending its calls to PyOpenGL, so both sides draw
+    the same vertex stream and a comparison is about rasterization."""
     from OpenGL import GL, GLU
+    from glemu import quadrics
+    emit = types.FunctionType(quadrics._emit.__code__, dict(quadrics._emit.__globals__, _gl=GL),
+                              "_emit", quadrics._emit.__defaults__)
+    q = types.SimpleNamespace(**{k: getattr(GLU, k) for k in dir(GLU) if k.startswith(("glu", "GLU"))})
+    q._emit = emit
     source = _SHAPES.read_text().replace(
         "from .. import enums as E\nfrom .. import gl as _gl\nfrom .. import quadrics as _q\n",
-        "E = _gl = _GL\n_q = _GLU\n")
-    assert "_GLU" in source
-    ns = {"__name__": "shapes_on_mesa", "_GL": GL, "_GLU": GLU}
+        "E = _gl = _GL\n_q = _Q\n")
+    assert "_Q" in source
+    ns = {"__name__": "shapes_on_mesa", "_GL": GL, "_Q": q}
     exec(compile(source, str(_SHAPES), "exec"), ns)
     return {k: v for k, v in ns.items() if k.startswith(("glutSolid", "glutWire"))}
 
@@ -54,7 +62,8 @@ def sample_scene(sample, run, on_mesa, elapsed_ms=0, window=(SIZE, SIZE)):
                    glut.GLUT_WINDOW_HEIGHT: window[1]}
         ns.update(glutInit=lambda argv: [a.encode() for a in argv],
                   glutGet=lambda what: answers.get(what, 8),
-                  glutLayerGet=lambda what: 0, glutSwapBuffers=ns["glFinish"])
+                  glutLayerGet=lambda what: 0, glutSwapBuffers=ns["glFinish"],
+                  glutCreateMenu=lambda func: 1, glutCreateWindow=lambda title: 1)
         if on_mesa:
             ns.update(_pyopengl_shapes())
         run(ns)

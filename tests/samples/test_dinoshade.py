@@ -11,7 +11,6 @@ The program animates by default (idle callback); every scripted run starts with 
 (motion off) so that runs with different events show the same light and jump."""
 import pathlib
 import runpy
-import types
 
 import numpy as np
 import pytest
@@ -19,6 +18,7 @@ from PIL import Image
 
 import glemu
 from glemu import glut
+import samplehelp
 from oracle import requires_mesa, run_glemu, run_mesa
 
 SAMPLE = pathlib.Path(__file__).resolve().parents[2] / "samples" / "dinoshade.py"
@@ -175,53 +175,14 @@ def test_texture_toggle(monkeypatch):
 
 
 # ------------------------------------------------------------------ the same redraw() on Mesa
-_STUBBED = ("glutInitDisplayMode", "glutInitDisplayString", "glutCreateWindow", "glutDisplayFunc",
-            "glutMouseFunc", "glutMotionFunc", "glutVisibilityFunc", "glutKeyboardFunc",
-            "glutSpecialFunc", "glutCreateMenu", "glutAddMenuEntry", "glutAttachMenu",
-            "glutMainLoop", "glutPostRedisplay", "glutIdleFunc")
-
-
-def mesa_glut_shapes():
-    """GLUT 3.7's solids (glemu/glut/shapes.py: GLUT's vertex order, normals and quadric use)
-    issuing their calls to PyOpenGL: freeglut's own shapes need a window system, and with
-    the same vertex stream on both sides the comparison is about rasterization only."""
-    from OpenGL import GL, GLU
-    from glemu import quadrics
-    emit_globals = dict(quadrics._emit.__globals__, _gl=GL)
-    q = types.SimpleNamespace(**{k: getattr(GLU, k) for k in dir(GLU) if k.startswith(("glu", "GLU"))})
-    q._emit = types.FunctionType(quadrics._emit.__code__, emit_globals, "_emit", quadrics._emit.__defaults__)
-    source = pathlib.Path(glut.shapes.__file__).read_text()
-    source = (source.replace("from .. import enums as E", "from glemu import enums as E")
-                    .replace("from .. import gl as _gl", "from OpenGL import GL as _gl")
-                    .replace("from .. import quadrics as _q", "_q = _mesa_quadrics"))
-    ns = {"__name__": "mesa_glut_shapes", "_mesa_quadrics": q}
-    exec(compile(source, glut.shapes.__file__, "exec"), ns)
-    return {k: v for k, v in ns.items() if k.startswith("glut")}
-
-
 def sample_scene(settings, on_mesa):
-    """A scene for oracle.run_mesa / run_glemu: the sample's own main() (GL setup) and
-    redraw() with `settings` assigned to its globals. GLUT calls are stubbed (there is no
-    window); on Mesa the GL and GLU names are PyOpenGL's, the GLUT solids those of
-    mesa_glut_shapes()."""
-    def scene(_names):
-        source = SAMPLE.read_text()
-        if on_mesa:
-            source = source.replace("from glemu import *",
-                                    "from OpenGL.GL import *\nfrom OpenGL.GLU import *")
-        ns = {"__name__": "dinoshade_scene"}
-        ns.update({k: getattr(glut, k) for k in dir(glut) if k.startswith("GLUT_")})
-        exec(compile(source, str(SAMPLE), "exec"), ns)
-        finish = ns["glFinish"]
-        ns.update({name: (lambda *a: None) for name in _STUBBED})
-        ns.update(glutInit=lambda argv: [a.encode() for a in argv],
-                  glutGet=lambda what: 8, glutSwapBuffers=finish)
-        if on_mesa:
-            ns.update(mesa_glut_shapes())
+    """The sample's own main() (GL setup) and redraw() with `settings` assigned to its
+    globals (tests/samples/samplehelp.py runs the source on glemu or PyOpenGL)."""
+    def run(ns):
         ns["main"](["dinoshade.py"])
         ns.update(settings)
         ns["redraw"]()
-    return scene
+    return samplehelp.sample_scene(SAMPLE, run, on_mesa, window=(SIZE, SIZE))
 
 
 def on_mesa(settings):

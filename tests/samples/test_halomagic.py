@@ -15,7 +15,9 @@ from PIL import Image
 
 import glemu
 from glemu import glut
+import samplehelp
 from oracle import run_glemu, run_mesa
+from samplehelp import requires_mesa
 
 SAMPLE = pathlib.Path(__file__).resolve().parents[2] / "samples" / "halomagic.py"
 SIZE = 150
@@ -30,21 +32,6 @@ SIDE_LIGHT = ["mouse:left:down:75:75", "motion:75:115", "mouse:left:up:75:115",
               "mouse:middle:down:75:75", "motion:138:75", "mouse:middle:up:138:75"]
 
 
-def mesa_works():
-    """Can an OSMesa context be made? (see tests/glut/test_glut_sample_stencil.py)"""
-    try:
-        from OpenGL import GL, arrays, osmesa
-        ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 0, 8, 0, None)
-        ok = bool(ctx) and bool(osmesa.OSMesaMakeCurrent(
-            ctx, arrays.GLubyteArray.zeros((1, 1, 4)), GL.GL_UNSIGNED_BYTE, 1, 1))
-        if ctx:
-            osmesa.OSMesaDestroyContext(ctx)
-        return ok
-    except Exception:
-        return False
-
-
-requires_mesa = pytest.mark.skipif(not mesa_works(), reason="Mesa OSMesa through PyOpenGL is needed")
 
 
 def run_sample(monkeypatch, tmp_path, keys=(), frames=None, write_png=False):
@@ -203,35 +190,14 @@ def test_stenciled_shadow_is_blended_once_on_the_floor(monkeypatch, tmp_path, vi
 
 
 # ------------------------------------------------------------------ the same redraw() on Mesa
-_STUBBED = ("glutInitDisplayMode", "glutInitDisplayString", "glutCreateWindow", "glutDisplayFunc",
-            "glutMouseFunc", "glutMotionFunc", "glutVisibilityFunc", "glutKeyboardFunc",
-            "glutSpecialFunc", "glutCreateMenu", "glutAddMenuEntry", "glutAttachMenu",
-            "glutMainLoop", "glutPostRedisplay", "glutIdleFunc")
-
-
 def sample_scene(settings, on_mesa):
-    """A scene for oracle.run_mesa / run_glemu: the sample's own main() (GL setup) and
-    redraw() with `settings` assigned to its globals. GLUT calls are stubbed (there is no
-    window); on Mesa the GL names are PyOpenGL's and glutSolidCube is GLUT 3.7's box, which
-    is the sample's drawBox (same normals, faces and corners)."""
-    def scene(_names):
-        source = SAMPLE.read_text()
-        if on_mesa:
-            source = source.replace("from glemu import *",
-                                    "from OpenGL.GL import *\nfrom OpenGL.GLU import *")
-        ns = {"__name__": "halomagic_scene"}
-        ns.update({k: getattr(glut, k) for k in dir(glut) if k.startswith("GLUT_")})
-        exec(compile(source, str(SAMPLE), "exec"), ns)
-        finish = ns["glFinish"]
-        ns.update({name: (lambda *a: None) for name in _STUBBED})
-        ns.update(glutInit=lambda argv: [a.encode() for a in argv],
-                  glutGet=lambda what: 8, glutSwapBuffers=finish)
-        if on_mesa:
-            ns["glutSolidCube"] = lambda size: ns["drawBox"](size, size, size)
+    """The sample's own main() (GL setup) and redraw() with `settings` assigned to its
+    globals (tests/samples/samplehelp.py runs the source on glemu or PyOpenGL)."""
+    def run(ns):
         ns["main"](["halomagic.py"])
         ns.update(settings)
         ns["redraw"]()
-    return scene
+    return samplehelp.sample_scene(SAMPLE, run, on_mesa, window=(SIZE, SIZE))
 
 
 def on_both(settings):

@@ -11,7 +11,6 @@ to GL's bottom-up order); depth and stencil are read after glutMainLoop returns.
 import math
 import pathlib
 import runpy
-import types
 
 import numpy as np
 import pytest
@@ -19,6 +18,7 @@ from PIL import Image
 
 import glemu
 from glemu import glut
+import samplehelp
 from oracle import requires_mesa, run_glemu, run_mesa
 
 SAMPLE = pathlib.Path(__file__).resolve().parents[2] / "samples" / "shadowfun.py"
@@ -204,8 +204,7 @@ def test_feedback_buffer_grows_until_the_silhouette_fits():
     """svsGenerateShadowVolume's doFeedback loop: an overflowing feedback buffer (PyOpenGL
     and glemu raise GLError(GL_STACK_OVERFLOW) where C gets -1) is enlarged by half and the
     pass repeated, until the records fit; they are then those of a large enough buffer."""
-    def scene(_names):
-        ns = load_sample(on_mesa=False)
+    def run(ns):
         ns["main"](["shadowfun.py"])
         ns.update(rotatingObject=0, swingingLight=0, renderBoundary=1)
         args = (ns["maxRadius"], ns["lightPos"], ns["objectPos"], ns["sceneEyePos"])
@@ -213,9 +212,10 @@ def test_feedback_buffer_grows_until_the_silhouette_fits():
         grown = ns["bufferSize"]
         ns["bufferSize"] = 0
         large = ns["svsGenerateShadowVolume"](ns["svs"], ns["renderShadowingObject"], 100000, *args)
-        scene.result = (small, grown, large)
-    run_glemu(scene, 64, 64)
-    small, grown, large = scene.result
+        result.extend((small, grown, large))
+    result = []
+    run_glemu(samplehelp.sample_scene(SAMPLE, run, False, window=(64, 64)), 64, 64)
+    small, grown, large = result
     values = sum(2 + 2 * (len(r) - 1) if r[0] == glemu.GL_POLYGON_TOKEN else 2 for r in large)
     assert grown >= values > 16
     assert len(small) == len(large) and all(a[0] == b[0] for a, b in zip(small, large))
@@ -224,31 +224,7 @@ def test_feedback_buffer_grows_until_the_silhouette_fits():
 
 
 # ------------------------------------------------------------------ the same display() on Mesa
-_STUBBED = ("glutInitDisplayString", "glutCreateWindow", "glutDisplayFunc", "glutVisibilityFunc",
-            "glutSpecialFunc", "glutKeyboardFunc", "glutAddMenuEntry", "glutAddSubMenu",
-            "glutAttachMenu", "glutMainLoop", "glutPostRedisplay", "glutIdleFunc")
 MESA_SIZE = 150
-
-
-def mesa_glut_shapes(overrides):
-    """GLUT 3.7's solids (glemu/glut/shapes.py: GLUT's vertex order, normals and quadric use)
-    issuing their calls to PyOpenGL, with `overrides` for some GL names: freeglut's own
-    shapes need a window system, and with the same vertex stream on both sides the
-    comparison is about rasterization only."""
-    from OpenGL import GL, GLU
-    from glemu import quadrics
-    gl = types.SimpleNamespace(**{k: getattr(GL, k) for k in dir(GL) if k.startswith(("gl", "GL"))})
-    gl.__dict__.update(overrides)
-    emit_globals = dict(quadrics._emit.__globals__, _gl=gl)
-    q = types.SimpleNamespace(**{k: getattr(GLU, k) for k in dir(GLU) if k.startswith(("glu", "GLU"))})
-    q._emit = types.FunctionType(quadrics._emit.__code__, emit_globals, "_emit", quadrics._emit.__defaults__)
-    source = pathlib.Path(glut.shapes.__file__).read_text()
-    source = (source.replace("from .. import enums as E", "from glemu import enums as E")
-                    .replace("from .. import gl as _gl", "_gl = _mesa_gl")
-                    .replace("from .. import quadrics as _q", "_q = _mesa_quadrics"))
-    ns = {"__name__": "mesa_glut_shapes", "_mesa_quadrics": q, "_mesa_gl": gl}
-    exec(compile(source, glut.shapes.__file__, "exec"), ns)
-    return {k: v for k, v in ns.items() if k.startswith("glut")}
 
 
 def mesa_feedback():
@@ -279,35 +255,17 @@ def mesa_feedback():
     return {"glFeedbackBuffer": glFeedbackBuffer, "glRenderMode": glRenderMode}
 
 
-def load_sample(on_mesa):
-    """The sample's globals, GLUT calls stubbed; on Mesa the GL and GLU names are
-    PyOpenGL's (with the adapters above)."""
-    source = SAMPLE.read_text()
-    if on_mesa:
-        source = source.replace("from glemu import *",
-                                "from OpenGL.GL import *\nfrom OpenGL.GLU import *")
-    ns = {"__name__": "shadowfun_scene"}
-    ns.update({k: getattr(glut, k) for k in dir(glut) if k.startswith("GLUT_")})
-    exec(compile(source, str(SAMPLE), "exec"), ns)
-    finish = ns["glFinish"]
-    ns.update({name: (lambda *a: None) for name in _STUBBED})
-    ns.update(glutInit=lambda argv: argv, glutGet=lambda what: 8, glutSwapBuffers=finish,
-              glutCreateMenu=lambda func: 1)
-    if on_mesa:
-        ns.update(mesa_glut_shapes({}))
-        ns.update(mesa_feedback())
-    return ns
-
-
 def sample_scene(settings, on_mesa):
     """The sample's own main() (GL setup) and display() with `settings` assigned to its
-    globals."""
-    def scene(_names):
-        ns = load_sample(on_mesa)
+    globals (tests/samples/samplehelp.py runs the source on glemu or PyOpenGL, here with
+    the feedback adapter above on Mesa)."""
+    def run(ns):
+        if on_mesa:
+            ns.update(mesa_feedback())
         ns["main"](["shadowfun.py"])
         ns.update(settings)
         ns["display"]()
-    return scene
+    return samplehelp.sample_scene(SAMPLE, run, on_mesa, window=(MESA_SIZE, MESA_SIZE))
 
 
 @requires_mesa

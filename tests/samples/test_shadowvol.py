@@ -16,6 +16,7 @@ from PIL import Image
 
 import glemu
 from glemu import glut
+import samplehelp
 from oracle import requires_mesa, run_glemu, run_mesa
 
 SAMPLE = pathlib.Path(__file__).resolve().parents[2] / "samples" / "shadowvol.py"
@@ -123,30 +124,17 @@ def test_show_volume_draws_its_front_faces(monkeypatch, tmp_path):
 
 
 # ------------------------------------------------------------------ the same redraw() on Mesa
-_STUBBED = ("glutInitWindowSize", "glutInitDisplayMode", "glutCreateWindow", "glutDisplayFunc",
-            "glutKeyboardFunc", "glutCreateMenu", "glutAddMenuEntry", "glutAttachMenu",
-            "glutMainLoop", "glutPostRedisplay")
 MESA_SIZE = 256
 
 
 def sample_scene(settings, on_mesa):
     """The sample's own main() (GL setup) and redraw() with `settings` assigned to its
-    globals, GLUT calls stubbed; on Mesa the GL and GLU names are PyOpenGL's."""
-    def scene(_names):
-        source = SAMPLE.read_text()
-        if on_mesa:
-            source = source.replace("from glemu import *",
-                                    "from OpenGL.GL import *\nfrom OpenGL.GLU import *")
-        ns = {"__name__": "shadowvol_scene"}
-        ns.update({k: getattr(glut, k) for k in dir(glut) if k.startswith("GLUT_")})
-        exec(compile(source, str(SAMPLE), "exec"), ns)
-        finish = ns["glFinish"]
-        ns.update({name: (lambda *a: None) for name in _STUBBED})
-        ns.update(glutInit=lambda argv: argv, glutSwapBuffers=finish)
+    globals (tests/samples/samplehelp.py runs the source on glemu or PyOpenGL)."""
+    def run(ns):
         ns["main"](["shadowvol.py"])
         ns.update(settings)
         ns["redraw"]()
-    return scene
+    return samplehelp.sample_scene(SAMPLE, run, on_mesa, window=(MESA_SIZE, MESA_SIZE))
 
 
 @requires_mesa
