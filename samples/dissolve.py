@@ -26,6 +26,7 @@ room layer (see docs/glut.md).
 Uses only GL, GLU and GLUT names: with `from OpenGL.GL import *`, `from OpenGL.GLU
 import *`, `from OpenGL.GLUT import *` instead of `from glemu import *` it runs on PyOpenGL.
 """
+import os
 import random as _random
 import sys
 
@@ -405,4 +406,12 @@ def main(argv):
 
 
 if __name__ == "__main__":
+    # Not in the C program: the first frame draws layer 2 before drawlayer0 has set the
+    # texture's minification filter, so the texture is still incomplete (mipmapped by
+    # default, with one level) and the checkerboard is white; every later frame shows it.
+    # The headless GLUT is asked to keep the second frame as the picture (other GL
+    # bindings ignore these variables).
+    if "GLEMU_KEYS" not in os.environ:
+        os.environ.setdefault("GLEMU_FRAMES", "2")
+        os.environ.setdefault("GLEMU_OUTPUT", "out/dissolve.png")
     main(sys.argv)
