@@ -7,6 +7,7 @@ two images drawn with GL_LESS / GL_GEQUAL); the GLUT 3.7.6 program ported here r
 same invariant by another road: every pixel shows the layer whose number the stencil holds.
 The Mesa demos' own scheme is checked too, on this program's layers (the last tests)."""
 import numpy as np
+from PIL import Image
 import pytest
 
 from samplehelp import SAMPLES, read_stencil, requires_mesa, run_frame, run_headless
@@ -61,9 +62,10 @@ def test_program_erases_with_the_mouse(monkeypatch, tmp_path):
     """A left drag: the eraser writes 1 under it (where its alpha is not 0), the room layer
     shows there in the later frames; elsewhere the checkerboard (layer 2) stays."""
     keys = ["mouse:left:down:256:256", "motion:300:280", "mouse:left:up:300:280", "."]
-    run = run_headless(monkeypatch, SAMPLE, keys=keys, write_png=True)
-    assert run.reason == "frames"
-    assert (tmp_path / "out" / "dissolve_000.png").exists()
+    # frames: one per event and the first; the program's own default keeps only its second.
+    run = run_headless(monkeypatch, SAMPLE, keys=keys, frames=len(keys) + 1, write_png=True)
+    assert run.reason == "frames" and len(run.frames) == len(keys) + 1
+    assert (tmp_path / "out" / "dissolve.png").exists()
     stencil = read_stencil(512, 512)
     assert set(np.unique(stencil)) == {1, 2}
     # The eraser rectangle is 128 x 85 pixels, drawn at (64, 42) (the position before any
@@ -173,3 +175,12 @@ def test_stencil_index_dissolve_matches_mesa(name):
     ours, o = stencil_index_dissolve(False, pattern, 100)
     assert (mesa.stencil == ours.stencil).all()
     assert (np.abs(m["frame"] - o["frame"]).max(axis=-1) > 1).sum() <= 4
+
+
+def test_program_picture_is_the_checkerboard(monkeypatch, tmp_path):
+    """Run as a program, the sample keeps its second frame: the first one draws layer 2
+    while the texture is still incomplete (white), as in C."""
+    run = run_headless(monkeypatch, SAMPLE, write_png=True)
+    assert run.reason == "frames" and len(run.frames) == 2
+    picture = np.asarray(Image.open(tmp_path / "out" / "dissolve.png")).astype(int)
+    assert (picture == 0).all(axis=-1).mean() > 0.3 and (picture == 255).all(axis=-1).mean() > 0.3
