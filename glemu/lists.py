@@ -17,6 +17,7 @@ import numpy as np
 from . import enums as E
 from ._call import Fail, check_enum, gl_call, run_recorded
 from .immediate import decompose
+from .state import MAX_NEW_NAMES
 
 MAX_LIST_NESTING = 64
 
@@ -212,29 +213,37 @@ def _execute(st, name, depth):
 
 @gl_call(kind="read", immediate=True)
 def glGenLists(st, range_):
+    range_ = int(range_)
     if range_ < 0:
         raise Fail(E.GL_INVALID_VALUE)
     if range_ == 0:
         return 0
-    first = 1
-    while any(first + k in st.lists or first + k in st.reserved_lists for k in range(range_)):
-        first += 1
+    if range_ > MAX_NEW_NAMES:
+        raise Fail(E.GL_OUT_OF_MEMORY)
+    # The names are empty lists from now on (glIsList is TRUE, spec 5.4), above the largest
+    # name ever used, as Mesa gives them; 0 when the name space is exhausted.
+    first = st.max_list + 1
+    if first + range_ - 1 > 0xFFFFFFFF:
+        return 0
     st.reserved_lists.update(range(first, first + range_))
+    st.max_list = first + range_ - 1
     return first
 
 
 @gl_call(kind="read", immediate=True)
 def glIsList(st, name):
-    return np.uint8(int(name) in st.lists)
+    name = int(name)
+    return np.uint8(name in st.lists or name in st.reserved_lists)
 
 
 @gl_call(kind="read", immediate=True)
 def glDeleteLists(st, name, range_):
     if range_ < 0:
         raise Fail(E.GL_INVALID_VALUE)
-    for k in range(int(name), int(name) + int(range_)):
-        st.lists.pop(k, None)
-        st.reserved_lists.discard(k)
+    lo, hi = int(name), int(name) + int(range_)
+    for k in [k for k in st.lists if lo <= k < hi]:
+        del st.lists[k]
+    st.reserved_lists.difference_update([k for k in st.reserved_lists if lo <= k < hi])
 
 
 @gl_call(kind="read", immediate=True)
@@ -258,6 +267,7 @@ def glEndList(st):
     st.list_ops = None
     st.lists[name] = _compile(ops)
     st.reserved_lists.discard(name)
+    st.max_list = max(st.max_list, name)
 
 
 @gl_call(kind="transform", in_begin=True)

@@ -21,6 +21,7 @@ from core import texture as T
 
 from . import enums as E
 from ._call import Fail, check_enum, gl_call
+from .state import MAX_NEW_NAMES
 from .pixels import (_FORMAT_COMPONENTS, _TYPES, _color_transfer, _compiled, _state_now, _to_rgba, _to_unit,
                      _unpack)
 
@@ -125,6 +126,9 @@ class TextureState:
 
     def __init__(self):
         self.objects = {0: TextureObject(E.GL_TEXTURE_2D)}
+        # Mesa hands out names above the largest ever used (generated or bound), never
+        # reusing deleted ones (measured: gen 1..3, delete 1, 2, gen gives 4).
+        self.max_name = 0
         self.default_1d = TextureObject(E.GL_TEXTURE_1D)
         self.bound = 0            # GL_TEXTURE_BINDING_2D
         self.bound_1d = 0         # GL_TEXTURE_BINDING_1D
@@ -169,19 +173,17 @@ def apply_pipeline_state(st, ps):
 # --- texture objects ------------------------------------------------------------------------
 @gl_call(immediate=True)
 def glGenTextures(st, n):
+    n = int(n)
     if n < 0:
         raise Fail(E.GL_INVALID_VALUE)
     ts = texture_state(st)
-    names = []
-    k = 1
-    while len(names) < n:
-        if k not in ts.objects and k not in getattr(ts, "reserved", set()):
-            names.append(k)
-        k += 1
-    ts.reserved = getattr(ts, "reserved", set()) | set(names)
+    if n > MAX_NEW_NAMES or ts.max_name + n > 0xFFFFFFFF:
+        raise Fail(E.GL_OUT_OF_MEMORY)
+    names = np.arange(ts.max_name + 1, ts.max_name + n + 1, dtype=np.uint32)
+    ts.max_name += n
     if n == 1:
-        return names[0]
-    return np.array(names, np.uint32)
+        return int(names[0])
+    return names
 
 
 @gl_call()
@@ -193,6 +195,7 @@ def glBindTexture(st, target, texture):
         obj = ts.objects.get(texture)
         if obj is None:
             obj = ts.objects[texture] = TextureObject(target)
+            ts.max_name = max(ts.max_name, texture)
         elif obj.target is None:
             obj.target = target
         elif obj.target != target:
@@ -217,7 +220,6 @@ def glDeleteTextures(st, *args):
         if t == 0:
             continue
         ts.objects.pop(t, None)
-        getattr(ts, "reserved", set()).discard(t)
         if ts.bound == t:
             ts.bound = 0     # deleting the bound texture binds 0 (3.8.12)
         if ts.bound_1d == t:
@@ -227,7 +229,7 @@ def glDeleteTextures(st, *args):
 @gl_call(kind="read", immediate=True)
 def glIsTexture(st, texture):
     t = int(texture)
-    return t != 0 and t in texture_state(st).objects
+    return np.uint8(t != 0 and t in texture_state(st).objects)
 
 
 # --- images --------------------------------------------------------------------------------

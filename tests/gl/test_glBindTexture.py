@@ -53,7 +53,11 @@ def test_gen_bind_delete():
     # texture 0 has no image: incomplete, so texturing is off and the colour is the vertex's
     glColor4f(0, 0, 1, 1)
     assert _draw() == (0, 0, 255, 255)
-    assert glGenTextures(1) not in (b, 0)
+    # Names lie above the largest ever used, deleted ones are not reused (as Mesa).
+    assert glGenTextures(1) == max(a, b) + 1
+    glBindTexture(GL_TEXTURE_2D, 40)
+    assert list(glGenTextures(2)) == [41, 42]
+    assert_raises_gl(GL_OUT_OF_MEMORY, glGenTextures, 2 ** 31 - 1)
 
 
 def test_default_texture_object():

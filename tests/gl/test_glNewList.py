@@ -44,13 +44,25 @@ def test_gen_is_delete(c):
     first = glGenLists(3)
     assert first >= 1
     assert glGenLists(0) == 0
-    assert not glIsList(first)          # reserved, not yet a list
+    assert glIsList(first)              # GL 1.5 5.4: the names are empty lists (as Mesa)
     glNewList(first + 1, GL_COMPILE)
     glEndList()
     assert glIsList(first + 1)
-    assert glGenLists(2) not in (first, first + 1, first + 2)
-    glDeleteLists(first, 3)
-    assert not glIsList(first + 1)
+    glDeleteLists(first, 2)
+    assert not glIsList(first) and not glIsList(first + 1) and glIsList(first + 2)
+    # Names are never reused: the next ones lie above the largest used (as Mesa).
+    assert glGenLists(2) == first + 3
+    glNewList(first + 50, GL_COMPILE)
+    glEndList()
+    assert glGenLists(1) == first + 51
+
+
+def test_gen_lists_limits(c):
+    assert_raises_gl(GL_INVALID_VALUE, glGenLists, -1)
+    assert_raises_gl(GL_OUT_OF_MEMORY, glGenLists, 2 ** 31 - 1)
+    first = glGenLists(1)
+    glDeleteLists(1, 2 ** 31 - 1)       # a huge range deletes what is there, at once
+    assert not glIsList(first)
 
 
 def test_compile_records_without_drawing(c):
