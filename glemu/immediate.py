@@ -350,11 +350,32 @@ def glTexCoord2fv(v):
     _set_texcoord(v[0], v[1])
 
 
-glTexCoord1d = glTexCoord1f
+glTexCoord1d = glTexCoord1i = glTexCoord1s = glTexCoord1f
 glTexCoord2d = glTexCoord2i = glTexCoord2s = glTexCoord2f
-glTexCoord3d = glTexCoord3f
-glTexCoord4d = glTexCoord4f
+glTexCoord3d = glTexCoord3i = glTexCoord3s = glTexCoord3f
+glTexCoord4d = glTexCoord4i = glTexCoord4s = glTexCoord4f
 glTexCoord2dv = glTexCoord2fv
+
+
+def _vector_form(scalar_form, n):
+    """The ...v entry point of a scalar one: the first n values of a sequence or array."""
+    def vector_form(v):
+        scalar_form(*(v[k] for k in range(n)))
+    vector_form.__name__ = scalar_form.__name__ + "v"
+    return vector_form
+
+
+# Integer colours and normals keep their scaling (table 2.6); texture coordinates take
+# integers as they are.
+glColor3bv, glColor3sv, glColor3iv = (_vector_form(f, 3) for f in (glColor3b, glColor3s, glColor3i))
+glColor3usv, glColor3uiv = (_vector_form(f, 3) for f in (glColor3us, glColor3ui))
+glColor4bv, glColor4sv, glColor4iv = (_vector_form(f, 4) for f in (glColor4b, glColor4s, glColor4i))
+glColor4usv, glColor4uiv = (_vector_form(f, 4) for f in (glColor4us, glColor4ui))
+glNormal3bv, glNormal3sv, glNormal3iv = (_vector_form(f, 3) for f in (glNormal3b, glNormal3s, glNormal3i))
+glTexCoord1fv = glTexCoord1dv = glTexCoord1iv = glTexCoord1sv = _vector_form(glTexCoord1f, 1)
+glTexCoord2iv = glTexCoord2sv = glTexCoord2fv
+glTexCoord3fv = glTexCoord3dv = glTexCoord3iv = glTexCoord3sv = _vector_form(glTexCoord3f, 3)
+glTexCoord4fv = glTexCoord4dv = glTexCoord4iv = glTexCoord4sv = _vector_form(glTexCoord4f, 4)
 
 
 # --- rectangles --------------------------------------------------------------------------

@@ -42,6 +42,21 @@ glMultMatrixd = glMultMatrixf
 
 
 @gl_call(kind="transform")
+def glLoadTransposeMatrixf(st, m):
+    # GL 1.3: the matrix given in row-major order.
+    st.set_matrix(as_matrix(m).T.copy())
+
+
+@gl_call(kind="transform")
+def glMultTransposeMatrixf(st, m):
+    st.set_matrix(st.matrix() @ as_matrix(m).T)
+
+
+glLoadTransposeMatrixd = glLoadTransposeMatrixf
+glMultTransposeMatrixd = glMultTransposeMatrixf
+
+
+@gl_call(kind="transform")
 def glPushMatrix(st):
     stack = st.stacks[st.matrix_mode]
     if len(stack) >= MAX_STACK[st.matrix_mode]:

@@ -286,6 +286,18 @@ def _from_unit(values, type_):
     return np.rint((values * (2.0 ** info.bits - 1) - 1) / 2).clip(info.min, info.max).astype(dt)
 
 
+def color_pixels(unit, format, type_, luminance_is_red=False):
+    """RGBA in [0, 1] (..., 4) as pixels of a colour format and type, as glReadPixels
+    packs them (GL 1.x 4.3.2: LUMINANCE is R + G + B, clamped; glGetTexImage takes R, as
+    Mesa does and later specs say)."""
+    if format in (E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA):
+        lum = unit[..., 0] if luminance_is_red else np.minimum(unit[..., :3].sum(axis=-1), 1.0)
+        unit = lum[..., None] if format == E.GL_LUMINANCE else np.stack([lum, unit[..., 3]], axis=-1)
+    else:
+        unit = unit[..., _COLOR_FORMATS[format]]
+    return _from_unit(unit, type_)
+
+
 def _window_region(fb_h, fb_w, x, y, w, h, plane, channels):
     """Copy of the (h, w[, c]) region with pixels outside the window set to zero."""
     shape = (h, w) + ((channels,) if channels else ())
@@ -306,17 +318,10 @@ def glReadPixels(st, x, y, width, height, format, type, array=None):
     x, y, width, height = int(x), int(y), int(width), int(height)
     if format in _COLOR_FORMATS:
         rgba = _window_region(fb.height, fb.width, x, y, width, height, st.read_color_buffer(), 4)
-        unit = rgba.astype(np.float64) / 255.0
-        if format == E.GL_LUMINANCE:
-            unit = np.minimum(unit[..., :3].sum(axis=-1), 1.0)[..., None]
-        elif format == E.GL_LUMINANCE_ALPHA:
-            unit = np.stack([np.minimum(unit[..., :3].sum(axis=-1), 1.0), unit[..., 3]], axis=-1)
+        if type == E.GL_UNSIGNED_BYTE and _COLOR_FORMATS[format]:
+            data = rgba[..., _COLOR_FORMATS[format]]
         else:
-            unit = unit[..., _COLOR_FORMATS[format]]
-        if type == E.GL_UNSIGNED_BYTE:
-            data = rgba[..., _COLOR_FORMATS[format]] if _COLOR_FORMATS[format] else _from_unit(unit, type)
-        else:
-            data = _from_unit(unit, type)
+            data = color_pixels(rgba.astype(np.float64) / 255.0, format, type)
         comps = data.shape[-1]
     elif format == E.GL_DEPTH_COMPONENT:
         if fb.depth_bits == 0:

@@ -6,29 +6,32 @@ data object given to gluTessVertex (or returned by the combine callback); combin
 the _DATA forms get the polygon data of gluTessBeginPolygon as their last argument and
 take precedence over the plain forms, as in libGLU.
 
-The polygon work is sweep-free (libGLU uses a sweep line; the result region is the same):
+The polygon work (the numeric kernels are in glemu/tess_sweep.py, compiled by Numba):
 1. project the contours on the plane of the normal, as libGLU does (drop the normal's
    largest axis; with a computed normal, flip t so the total signed area is positive);
 2. merge exactly coincident vertices (libGLU merges only exact duplicates too), split every
    edge at the vertices lying on it and at every proper crossing (COMBINE creates each
-   crossing vertex, with libGLU's weights), and sum the directed edge counts per segment;
-3. give each segment the winding numbers on its two sides (exactly: the other segments'
-   winding at its midpoint plus its own count); with GLU_TESS_BOUNDARY_ONLY the segments
-   the rule keeps on one side only are traced into loops (GL_LINE_LOOP, region on the left,
-   so outer loops run counter-clockwise about the normal and holes clockwise);
-4. otherwise complete the segments into a triangulation of their convex hull (shortest
-   non-crossing segments first: nearest neighbours, then within the faces that are not
-   triangles yet), give each triangle the winding number at its centroid, keep the ones
-   the rule selects and emit them as GL_TRIANGLES, counter-clockwise about the normal,
-   with edge flags marking the region's boundary when an EDGE_FLAG callback is set.
-The work grows as O(n^2) in the vertex count (about 2 s for 900 vertices of overlapping
-triangles; libGLU's sweep is faster), written for the polygons of the classic programs.
-A rounded crossing vertex can leave pieces that cross again; those are split too, until
-no two segments cross.
+   crossing vertex, with libGLU's weights), and sum the directed edge counts per segment.
+   Candidate pairs come from a uniform grid, so the work follows the crossings. A rounded
+   crossing vertex can leave pieces that cross again; those are split too, until no two
+   segments cross;
+3. sweep the segments in libGLU's order (s, then t) for the winding number on both sides
+   of each; the rule keeps one side only of the boundary segments, which are directed with
+   the region on their left. With GLU_TESS_BOUNDARY_ONLY they are traced into loops
+   (GL_LINE_LOOP: outer loops counter-clockwise about the normal, holes clockwise);
+4. otherwise two more sweeps cut the region into monotone pieces and triangulate them
+   (de Berg et al.), emitted as GL_TRIANGLES counter-clockwise about the normal, with edge
+   flags marking the boundary segments when an EDGE_FLAG callback is set. Only the
+   region's boundary vertices are used (libGLU also keeps edges inside the region), and
+   triangles thinner than float32 precision are left out.
+The work is about O(n log n + crossings) for the outlines and silhouettes of the classic
+programs (benchmarks/bench_tess.py compares it with libGLU).
 """
 import math
 
 import numpy as np
+
+from .tess_sweep import monotone_diagonals, segment_hits, sweep_windings, triangulate_monotone
 
 GL_LINE_LOOP = 0x0002
 GL_TRIANGLES = 0x0004
@@ -226,13 +229,19 @@ def gluTessBeginContour(tess):
 
 def gluTessVertex(tess, location, data=None):
     tess._require(_IN_CONTOUR)
-    xyz = np.asarray(location, np.float64).reshape(-1)
-    if xyz.size != 3:
-        raise ValueError(f"Require 3 doubles for array location, got: {location!r}")
-    if np.any(np.abs(xyz) > GLU_TESS_MAX_COORD):
-        xyz = np.clip(xyz, -GLU_TESS_MAX_COORD, GLU_TESS_MAX_COORD)
+    try:
+        # The common case (a sequence of three numbers) without numpy's per-call cost.
+        x, y, z = location
+        xyz = (float(x), float(y), float(z))
+    except (TypeError, ValueError):
+        a = np.asarray(location, np.float64).reshape(-1)
+        if a.size != 3:
+            raise ValueError(f"Require 3 doubles for array location, got: {location!r}")
+        xyz = tuple(float(c) for c in a)
+    if max(abs(xyz[0]), abs(xyz[1]), abs(xyz[2])) > GLU_TESS_MAX_COORD:
+        xyz = tuple(min(max(c, -GLU_TESS_MAX_COORD), GLU_TESS_MAX_COORD) for c in xyz)
         tess._error(GLU_TESS_COORD_TOO_LARGE)
-    tess.contours[-1].append((xyz.copy(), data))
+    tess.contours[-1].append((xyz, data))
 
 
 def gluTessEndContour(tess):
@@ -321,10 +330,6 @@ def _compute_normal(xyz):
     return n
 
 
-def _orient(ax, ay, bx, by, cx, cy):
-    return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
-
-
 class _Builder:
     """Vertices (3-D coords, (s, t), data) with exact-duplicate lookup and COMBINE calls."""
 
@@ -348,32 +353,53 @@ class _Builder:
                 self.fatal = True
         return result
 
-    def add(self, xyz, st, data):
-        key = (float(st[0]), float(st[1]))
-        j = self.index.get(key)
-        if j is not None:
-            # libGLU merges coincident vertices, letting COMBINE make the merged data.
-            self.data[j] = self.combine(self.xyz[j], [self.data[j], data, None, None],
-                                        [0.5, 0.5, 0.0, 0.0], False)
-            return j
-        self.index[key] = len(self.xyz)
-        self.xyz.append(np.asarray(xyz, np.float64))
-        self.st.append(key)
-        self.data.append(data)
-        return len(self.xyz) - 1
+    def add_all(self, xyz, st, datas):
+        """Index of each input vertex; libGLU merges coincident vertices, letting COMBINE
+        make the merged data."""
+        vid = []
+        index = self.index
+        for k, key in enumerate(map(tuple, st.tolist())):
+            j = index.get(key)
+            if j is None:
+                index[key] = j = len(self.st)
+                self.xyz.append(xyz[k])
+                self.st.append(key)
+                self.data.append(datas[k])
+            else:
+                self.data[j] = self.combine(self.xyz[j], [self.data[j], datas[k], None, None],
+                                            [0.5, 0.5, 0.0, 0.0], False)
+            vid.append(j)
+        return np.array(vid, np.int64)
 
 
 def _vertex_weights(p, org, dst):
-    """libGLU's VertexWeights: L1 distances in (s, t); the pair's weights sum to 1/2."""
-    t1 = abs(org[0] - p[0]) + abs(org[1] - p[1])
-    t2 = abs(dst[0] - p[0]) + abs(dst[1] - p[1])
-    if t1 + t2 == 0:
-        return 0.25, 0.25
-    return 0.5 * t2 / (t1 + t2), 0.5 * t1 / (t1 + t2)
+    """libGLU's VertexWeights, for rows of points: L1 distances in (s, t); each pair's
+    weights sum to 1/2."""
+    t1 = np.abs(org[:, 0] - p[:, 0]) + np.abs(org[:, 1] - p[:, 1])
+    t2 = np.abs(dst[:, 0] - p[:, 0]) + np.abs(dst[:, 1] - p[:, 1])
+    s = t1 + t2
+    zero = s == 0
+    s = np.where(zero, 1.0, s)
+    return np.stack([np.where(zero, 0.25, 0.5 * t2 / s), np.where(zero, 0.25, 0.5 * t1 / s)], axis=1)
+
+
+def _net_counts(a, c, sgn):
+    """Segments (min, max) with their net directed count from min to max, zero ones dropped."""
+    lo, hi = np.minimum(a, c), np.maximum(a, c)
+    sgn = np.where(a < c, sgn, -sgn)
+    keep = lo != hi
+    lo, hi, sgn = lo[keep], hi[keep], sgn[keep]
+    code = lo * (int(max(hi.max(initial=0), lo.max(initial=0))) + 1) + hi
+    uniq, first, inv = np.unique(code, return_index=True, return_inverse=True)
+    cnt = np.bincount(inv, weights=sgn, minlength=len(uniq)).round().astype(np.int64)
+    keys = np.stack([lo[first], hi[first]], axis=1)
+    nz = cnt != 0
+    return keys[nz], cnt[nz]
 
 
 def _arrangement(tess, contours):
-    """Planar segments with net directed counts: (builder, dict (a, b) a<b -> count)."""
+    """Planar segments: (builder, keys (m, 2) with keys[:, 0] < keys[:, 1], net count of
+    each from keys[:, 0] to keys[:, 1])."""
     xyz = np.array([v[0] for c in contours for v in c], np.float64).reshape(-1, 3)
     datas = [v[1] for c in contours for v in c]
     idx, start = [], 0
@@ -383,333 +409,113 @@ def _arrangement(tess, contours):
     tess._contour_index = idx
     st = _projection(tess, xyz)
     b = _Builder(tess)
-    vid = [b.add(xyz[k], st[k], datas[k]) for k in range(len(xyz))]
-    edges = []
-    for c in idx:
-        if len(c) < 2:
-            continue
-        for k in range(len(c)):
-            u, v = vid[c[k]], vid[c[(k + 1) % len(c)]]
-            if u != v:
-                edges.append((u, v))
-    counts = {}
-    for u, v in edges:
-        key, sgn = ((u, v), 1) if u < v else ((v, u), -1)
-        counts[key] = counts.get(key, 0) + sgn
-    counts = {k: c for k, c in counts.items() if c != 0}
+    vid = b.add_all(xyz, st, datas)
+    cyc = [c for c in idx if len(c) >= 2]
+    if not cyc:
+        return b, np.zeros((0, 2), np.int64), np.zeros(0, np.int64)
+    u = np.concatenate([vid[c] for c in cyc])
+    v = np.concatenate([vid[np.roll(c, -1)] for c in cyc])
+    keys, cnt = _net_counts(u, v, np.ones(len(u), np.int64))
     # A crossing vertex is rounded, so the pieces it leaves may cross again, barely: split
     # until no two segments cross (a few rounds at most).
     for _ in range(16):
-        counts, crossed = _split_segments(b, counts)
+        keys, cnt, crossed = _split_segments(b, keys, cnt)
         if not crossed:
             break
-    return b, counts
+    return b, keys, cnt
 
 
-def _split_segments(b, counts):
+def _split_segments(b, keys, cnt):
     """One round of splitting: segments at the vertices inside them and at their proper
-    crossings (made through COMBINE). Returns the new counts and whether anything crossed."""
-    if not counts:
-        return counts, False
-    edges = list(counts.keys())
-    E = np.array(edges)
-    P = np.array(b.st)
-    A, B = P[E[:, 0]], P[E[:, 1]]
-    splits = [[] for _ in edges]
-    lo, hi = np.minimum(A, B), np.maximum(A, B)
-    # Vertices lying inside a segment (T-junctions, collinear overlaps) split it; only the
-    # vertices inside a segment's bounding box are tested.
-    es, vs = np.nonzero((P[None, :, 0] >= lo[:, None, 0]) & (P[None, :, 0] <= hi[:, None, 0]) &
-                        (P[None, :, 1] >= lo[:, None, 1]) & (P[None, :, 1] <= hi[:, None, 1]))
-    keep = (vs != E[es, 0]) & (vs != E[es, 1])   # a segment's own ends
-    es, vs = es[keep], vs[keep]
-    o = _orient(A[es, 0], A[es, 1], B[es, 0], B[es, 1], P[vs, 0], P[vs, 1])
-    d = B - A
-    proj = (P[vs, 0] - A[es, 0]) * d[es, 0] + (P[vs, 1] - A[es, 1]) * d[es, 1]
-    len2 = np.sum(d * d, axis=1)[es]
-    on = (o == 0) & (proj > 0) & (proj < len2)
-    for e, v, t in zip(es[on], vs[on], proj[on] / len2[on]):
-        splits[e].append((t, int(v)))
-    # Proper crossings make new vertices through COMBINE (tested where bounding boxes overlap).
-    es, fs = np.nonzero(np.triu((lo[:, None, 0] <= hi[None, :, 0]) & (lo[None, :, 0] <= hi[:, None, 0]) &
-                                (lo[:, None, 1] <= hi[None, :, 1]) & (lo[None, :, 1] <= hi[:, None, 1]), 1))
-    o1 = _orient(A[es, 0], A[es, 1], B[es, 0], B[es, 1], A[fs, 0], A[fs, 1])   # f's ends about e
-    o2 = _orient(A[es, 0], A[es, 1], B[es, 0], B[es, 1], B[fs, 0], B[fs, 1])
-    o3 = _orient(A[fs, 0], A[fs, 1], B[fs, 0], B[fs, 1], A[es, 0], A[es, 1])   # e's ends about f
-    o4 = _orient(A[fs, 0], A[fs, 1], B[fs, 0], B[fs, 1], B[es, 0], B[es, 1])
-    hit = (o1 * o2 < 0) & (o3 * o4 < 0)
-    pairs = list(zip(es[hit], fs[hit], o1[hit], o2[hit], o3[hit], o4[hit]))
-    for e, f, a1, a2, a3, a4 in pairs:
-        ta = a3 / (a3 - a4)     # position of the crossing along e
-        tb = a1 / (a1 - a2)     # ... and along f
-        p = A[e] + ta * (B[e] - A[e])
-        key = (float(p[0]), float(p[1]))
-        j = b.index.get(key)
-        if j is None:
-            ue, ve = edges[e]
-            uf, vf = edges[f]
-            # libGLU's weights are GLfloat, and the coordinates it hands COMBINE are made from them.
-            w0, w1 = np.float32(_vertex_weights(p, b.st[ue], b.st[ve])).astype(np.float64)
-            w2, w3 = np.float32(_vertex_weights(p, b.st[uf], b.st[vf])).astype(np.float64)
-            coords = w0 * b.xyz[ue] + w1 * b.xyz[ve] + w2 * b.xyz[uf] + w3 * b.xyz[vf]
-            data = b.combine(coords, [b.data[ue], b.data[ve], b.data[uf], b.data[vf]],
-                             [w0, w1, w2, w3], True)
-            b.index[key] = j = len(b.xyz)
-            b.xyz.append(coords)
-            b.st.append(key)
-            b.data.append(data)
-        splits[e].append((ta, j))
-        splits[f].append((tb, j))
-    out = {}
-    for e, (u, v) in enumerate(edges):
-        chain = [u] + [j for _, j in sorted(splits[e])] + [v]
-        for a, c in zip(chain[:-1], chain[1:]):
-            if a == c:
-                continue
-            key, sgn = ((a, c), 1) if a < c else ((c, a), -1)
-            out[key] = out.get(key, 0) + sgn * counts[(u, v)]
-    return {k: c for k, c in out.items() if c != 0}, bool(pairs)
-
-
-def _triangulate(P, segs):
-    """Complete non-crossing segments (pairs of indices into P) to a triangulation of the
-    hull: shortest segments first, keeping each that crosses none kept and passes through
-    no vertex. Returns the triangles (counter-clockwise index triples)."""
-    verts = sorted({v for s in segs for v in s})
-    vs = np.array(verts)
-    Q = P[vs]
-    pos = {v: k for k, v in enumerate(verts)}
-    sa = [P[a] for a, _ in segs]
-    sb = [P[c] for _, c in segs]
-    have = set(segs)
-    SA = np.array(sa).reshape(-1, 2)
-    SB = np.array(sb).reshape(-1, 2)
-    n_seg = len(SA)
-    cap = n_seg + 3 * len(verts) + 8
-    SA = np.concatenate([SA, np.zeros((cap - n_seg, 2))])
-    SB = np.concatenate([SB, np.zeros((cap - n_seg, 2))])
-    adj = {v: set() for v in verts}
-    for a, c in segs:
-        adj[a].add(c)
-        adj[c].add(a)
-    n = len(verts)
-    D = np.sum((Q[:, None, :] - Q[None, :, :]) ** 2, axis=2)
-    hull = _hull_area(Q)
-    state = {"n_seg": n_seg, "SA": SA, "SB": SB}
-    # Nearest neighbours first (a triangulation's edges are mostly short), then the pairs of
-    # vertices on faces that are not triangles yet, then (never needed so far) all pairs.
-    nb = np.argpartition(D, min(8, n - 1), axis=1)[:, :min(8, n - 1) + 1]
-    ii, jj = np.repeat(np.arange(n), nb.shape[1]), nb.reshape(-1)
-    stages = [(np.minimum(ii, jj), np.maximum(ii, jj))]
-    tris = []
-    n_have = len(have)
-    for stage in range(12):
-        ii, jj = stages[-1] if stage == 0 else stages.pop()
-        sel = ii != jj
-        pairs = np.unique(ii[sel] * n + jj[sel])
-        ii, jj = pairs // n, pairs % n
-        _greedy_pass(P, Q, vs, pos, ii, jj, D[ii, jj], have, adj, state)
-        tris, open_cycles = _faces(P, verts, adj)
-        if not open_cycles or (tris and abs(_tri_area(P, tris) - hull) <= 1e-9 * max(hull, 1e-300)):
-            break
-        added = len(have) != n_have
-        n_have = len(have)
-        if stage == 0 or added:
-            # Pairs within each face that is not a triangle yet.
-            groups = [np.array([pos[v] for v in set(c)]) for c in open_cycles]
-        else:
-            # No progress: a face with a hole (two cycles); pair all their vertices.
-            groups = [np.array(sorted({pos[v] for c in open_cycles for v in c}))]
-            if stage >= 10:
-                groups = [np.arange(n)]
-        pa, pc = [], []
-        for g in groups:
-            a, c = np.meshgrid(g, g, indexing="ij")
-            pa.append(a.reshape(-1))
-            pc.append(c.reshape(-1))
-        stages.append((np.concatenate(pa), np.concatenate(pc)))
-    return tris
-
-
-def _hull_area(Q):
-    """Area of the convex hull (Andrew's monotone chain)."""
-    pts = sorted(set(map(tuple, Q.tolist())))
-    if len(pts) < 3:
-        return 0.0
-
-    def half(seq):
-        h = []
-        for p in seq:
-            while len(h) >= 2 and _orient(*h[-2], *h[-1], *p) <= 0:
-                h.pop()
-            h.append(p)
-        return h
-    h = half(pts)[:-1] + half(pts[::-1])[:-1]
-    h = np.array(h)
-    return 0.5 * float(np.sum(h[:, 0] * np.roll(h[:, 1], -1) - h[:, 1] * np.roll(h[:, 0], -1)))
-
-
-def _tri_area(P, tris):
-    T = P[np.array(tris)]
-    return 0.5 * float(np.sum(_orient(T[:, 0, 0], T[:, 0, 1], T[:, 1, 0], T[:, 1, 1], T[:, 2, 0], T[:, 2, 1])))
-
-
-def _greedy_pass(P, Q, vs, pos, ii, jj, lens, have, adj, state):
-    n_seg, SA, SB = state["n_seg"], state["SA"], state["SB"]
-    for k in np.argsort(lens, kind="stable"):
-        a, c = int(vs[ii[k]]), int(vs[jj[k]])
-        key = (a, c) if a < c else (c, a)
-        if key in have:
-            continue
-        p, q = P[a], P[c]
-        sa_, sb_ = SA[:n_seg], SB[:n_seg]
-        o1 = _orient(p[0], p[1], q[0], q[1], sa_[:, 0], sa_[:, 1])
-        o2 = _orient(p[0], p[1], q[0], q[1], sb_[:, 0], sb_[:, 1])
-        o3 = _orient(sa_[:, 0], sa_[:, 1], sb_[:, 0], sb_[:, 1], p[0], p[1])
-        o4 = _orient(sa_[:, 0], sa_[:, 1], sb_[:, 0], sb_[:, 1], q[0], q[1])
-        if np.any((o1 * o2 < 0) & (o3 * o4 < 0)):
-            continue
-        # No vertex inside the open segment.
-        o = _orient(p[0], p[1], q[0], q[1], Q[:, 0], Q[:, 1])
-        dq = q - p
-        pr = (Q[:, 0] - p[0]) * dq[0] + (Q[:, 1] - p[1]) * dq[1]
-        inside = (o == 0) & (pr > 0) & (pr < dq @ dq)
-        inside[pos[a]] = inside[pos[c]] = False
-        if np.any(inside):
-            continue
-        have.add(key)
-        if n_seg == len(SA):
-            SA = np.concatenate([SA, np.zeros_like(SA)])
-            SB = np.concatenate([SB, np.zeros_like(SB)])
-        SA[n_seg], SB[n_seg] = p, q
-        n_seg += 1
-        adj[a].add(c)
-        adj[c].add(a)
-    state["n_seg"], state["SA"], state["SB"] = n_seg, SA, SB
-
-
-def _faces(P, verts, adj):
-    """Triangular faces of the planar graph, and the vertex cycles of faces that are not triangles."""
-    ring = {}
-    for u in verts:
-        nb = list(adj[u])
-        ang = [math.atan2(P[v][1] - P[u][1], P[v][0] - P[u][0]) for v in nb]
-        ring[u] = [nb[k] for k in np.argsort(ang)]
-    where = {u: {v: k for k, v in enumerate(r)} for u, r in ring.items()}
-    seen, tris, open_cycles = set(), [], []
-    for u in verts:
-        for v in ring[u]:
-            if (u, v) in seen:
-                continue
-            # Walk the face left of u -> v: at each vertex take the edge next clockwise
-            # from the way back.
-            cyc, a, b = [], u, v
-            while (a, b) not in seen:
-                seen.add((a, b))
-                cyc.append(a)
-                r = ring[b]
-                a, b = b, r[(where[b][a] - 1) % len(r)]
-            if len(cyc) == 3 and _orient(*P[cyc[0]], *P[cyc[1]], *P[cyc[2]]) > 0:
-                if cyc[0] == min(cyc):
-                    tris.append(tuple(cyc))
-                else:
-                    k = cyc.index(min(cyc))
-                    tris.append(tuple(cyc[k:] + cyc[:k]))
-            else:
-                open_cycles.append(cyc)
-    return tris, open_cycles
-
-
-def _winding(P, counts, pts):
-    """Winding numbers of the segments (with their counts) about points not on them."""
-    keys = np.array(list(counts.keys())).reshape(-1, 2)
-    c = np.array(list(counts.values()))
-    a, b = P[keys[:, 0]], P[keys[:, 1]]
-    px, py = pts[:, None, 0], pts[:, None, 1]
-    left = _orient(a[None, :, 0], a[None, :, 1], b[None, :, 0], b[None, :, 1], px, py)
-    up = (a[None, :, 1] <= py) & (b[None, :, 1] > py) & (left > 0)
-    down = (b[None, :, 1] <= py) & (a[None, :, 1] > py) & (left < 0)
-    return (up.astype(np.int64) - down.astype(np.int64)) @ c
-
-
-def _segment_windings(P, counts):
-    """Winding numbers left and right of each segment (taken a -> b), exactly: the winding
-    of all other segments at the segment's midpoint, by a ray along +x (along +y for
-    segments nearer horizontal, in a frame turned by -90 degrees), plus the segment's own
-    count on the side whose ray crosses it."""
-    keys = np.array(list(counts.keys())).reshape(-1, 2)
-    c = np.array(list(counts.values()), np.int64)
-    a, b = P[keys[:, 0]], P[keys[:, 1]]
-    d = b - a
-    flat = np.abs(d[:, 1]) < np.abs(d[:, 0])
-    w_left = np.zeros(len(keys), np.int64)
-    w_right = np.zeros(len(keys), np.int64)
-    for turn in (False, True):
-        sel = np.nonzero(flat == turn)[0]
-        if not len(sel):
-            continue
-        A, B = (a, b) if not turn else (np.stack([a[:, 1], -a[:, 0]], 1), np.stack([b[:, 1], -b[:, 0]], 1))
-        for chunk in np.array_split(sel, max(1, len(sel) * len(keys) // 4_000_000 + 1)):
-            m = 0.5 * (A[chunk] + B[chunk])
-            py = m[:, None, 1]
-            # Only segments spanning the ray's height and not wholly west of the point.
-            ms, ss = np.nonzero((np.minimum(A[:, 1], B[:, 1])[None, :] <= py) &
-                                (np.maximum(A[:, 1], B[:, 1])[None, :] > py) &
-                                (np.maximum(A[:, 0], B[:, 0])[None, :] >= m[:, None, 0]))
-            keep = ss != chunk[ms]
-            ms, ss = ms[keep], ss[keep]
-            left = _orient(A[ss, 0], A[ss, 1], B[ss, 0], B[ss, 1], m[ms, 0], m[ms, 1])
-            up = (A[ss, 1] <= m[ms, 1]) & (B[ss, 1] > m[ms, 1]) & (left > 0)
-            down = (B[ss, 1] <= m[ms, 1]) & (A[ss, 1] > m[ms, 1]) & (left < 0)
-            w0 = np.bincount(ms, weights=(up.astype(np.int64) - down) * c[ss],
-                             minlength=len(chunk)).round().astype(np.int64)
-            rising = B[chunk, 1] > A[chunk, 1]
-            # Rising: the left side lies west, its ray crosses the segment (+c); falling: the
-            # right side lies west, its ray crosses it downwards (-c).
-            w_left[chunk] = np.where(rising, w0 + c[chunk], w0)
-            w_right[chunk] = np.where(rising, w0, w0 - c[chunk])
-    return keys, w_left, w_right
+    crossings (made through COMBINE). Returns the new segments and whether anything crossed."""
+    if not len(keys):
+        return keys, cnt, False
+    P = np.array(b.st, np.float64)
+    on, on_t, cross, cross_t = segment_hits(P, keys)
+    if not len(on) and not len(cross):
+        return keys, cnt, False
+    se, st_, sv = [on[:, 0]], [on_t], [on[:, 1]]
+    xe, xt, xv = [], [], []
+    if len(cross):
+        ef = cross
+        ue, ve, uf, vf = keys[ef[:, 0], 0], keys[ef[:, 0], 1], keys[ef[:, 1], 0], keys[ef[:, 1], 1]
+        ta, tb = cross_t[:, 0], cross_t[:, 1]     # positions along e and f
+        pts = P[ue] + ta[:, None] * (P[ve] - P[ue])
+        # libGLU's weights are GLfloat, and the coordinates it hands COMBINE are made from them.
+        w = np.concatenate([_vertex_weights(pts, P[ue], P[ve]), _vertex_weights(pts, P[uf], P[vf])],
+                           axis=1).astype(np.float32).astype(np.float64)
+        X = np.array(b.xyz, np.float64)
+        coords = (w[:, 0:1] * X[ue] + w[:, 1:2] * X[ve]) + w[:, 2:3] * X[uf] + w[:, 3:4] * X[vf]
+        index, data = b.index, b.data
+        jv = np.empty(len(cross), np.int64)
+        for k, (p, a, c, d, g) in enumerate(zip(map(tuple, pts.tolist()), ue.tolist(), ve.tolist(),
+                                                uf.tolist(), vf.tolist())):
+            j = index.get(p)
+            if j is None:
+                index[p] = j = len(b.st)
+                b.xyz.append(coords[k])
+                b.st.append(p)
+                data.append(b.combine(coords[k], [data[a], data[c], data[d], data[g]], w[k], True))
+            jv[k] = j
+        xe, xt, xv = [ef[:, 0], ef[:, 1]], [ta, tb], [jv, jv]
+    m = len(keys)
+    ar = np.arange(m)
+    # Every segment as the chain of its ends and split points, ordered along it.
+    e = np.concatenate([ar, ar] + se + xe)
+    t = np.concatenate([np.full(m, -1.0), np.full(m, 2.0)] + st_ + xt)
+    j = np.concatenate([keys[:, 0], keys[:, 1]] + sv + xv)
+    o = np.lexsort((j, t, e))
+    e, j = e[o], j[o]
+    same = e[1:] == e[:-1]
+    a, c = j[:-1][same], j[1:][same]
+    keys, cnt = _net_counts(a, c, cnt[e[:-1][same]])
+    return keys, cnt, bool(len(cross))
 
 
 def _tessellate(tess, contours):
-    b, counts = _arrangement(tess, contours)
-    if b.fatal or not counts:
+    b, keys, cnt = _arrangement(tess, contours)
+    if b.fatal or not len(keys):
         return
-    P = np.array(b.st)
+    P = np.array(b.st, np.float64)
+    order = np.lexsort((P[:, 1], P[:, 0]))
+    w_below, w_above, flipped = sweep_windings(P, order, keys, cnt)
+    rule = _WINDING_RULES[tess.winding_rule]
+    in_below, in_above = rule(w_below), rule(w_above)
+    # Boundary segments (the rule keeps one side only), directed with the region on the left.
+    sel = in_below != in_above
+    left = np.where(flipped, keys[:, 1], keys[:, 0])[sel]
+    right = np.where(flipped, keys[:, 0], keys[:, 1])[sel]
+    up = in_above[sel]
+    ends = np.stack([np.where(up, left, right), np.where(up, right, left)], axis=1)
+    if not len(ends):
+        return
     if tess.boundary_only:
-        # No triangles needed: a segment is on the boundary when the rule keeps one side.
-        keys, wl, wr = _segment_windings(P, counts)
-        rule = _WINDING_RULES[tess.winding_rule]
-        kl, kr = rule(wl), rule(wr)
-        boundary = {(int(u), int(v)) for (u, v), x, y in zip(keys, kl, kr) if x and not y}
-        boundary |= {(int(v), int(u)) for (u, v), x, y in zip(keys, kl, kr) if y and not x}
-        _emit_boundary(tess, b, P, boundary)
+        _emit_boundary(tess, b, P, {(int(u), int(v)) for u, v in ends.tolist()})
         return
-    tris = _triangulate(P, list(counts.keys()))
-    if not tris:
+    diag = monotone_diagonals(P, order, ends)
+    tris = triangulate_monotone(P, order, np.concatenate([ends, diag]),
+                                np.arange(len(ends) + len(diag)) >= len(ends))
+    if not len(tris):
         return
-    T = np.array(tris)
-    w = _winding(P, counts, P[T].mean(axis=1))
-    keep = _WINDING_RULES[tess.winding_rule](w)
-    kept = [tuple(int(v) for v in t) for t, k in zip(T, keep) if k]
-    if not kept:
-        return
-    # Directed edges of kept triangles (region on their left); the boundary are those
-    # whose reverse is not a kept triangle's edge.
-    inner = {(t[k], t[(k + 1) % 3]) for t in kept for k in range(3)}
-    boundary = {e for e in inner if (e[1], e[0]) not in inner}
     flags = tess._has(GLU_TESS_EDGE_FLAG)
-    tess._call(GLU_TESS_BEGIN, GL_TRIANGLES)
+    if flags:
+        # An edge of a (counter-clockwise) triangle is on the boundary when it is a boundary
+        # segment taken with the region on its left.
+        n = len(P)
+        on_edge = np.isin(tris * n + np.roll(tris, -1, axis=1), ends[:, 0] * n + ends[:, 1]).tolist()
+    data = b.data
+    call = tess._call
+    call(GLU_TESS_BEGIN, GL_TRIANGLES)
     state = None
-    for t in kept:
-        for k in range(3):
+    for k, t in enumerate(tris.tolist()):
+        for i in range(3):
             if flags:
-                f = (t[k], t[(k + 1) % 3]) in boundary
+                f = on_edge[k][i]
                 if f != state:
                     state = f
-                    tess._call(GLU_TESS_EDGE_FLAG, 1 if f else 0)
-            tess._call(GLU_TESS_VERTEX, b.data[t[k]])
-    tess._call(GLU_TESS_END)
+                    call(GLU_TESS_EDGE_FLAG, 1 if f else 0)
+            call(GLU_TESS_VERTEX, data[t[i]])
+    call(GLU_TESS_END)
 
 
 def _emit_boundary(tess, b, P, boundary):

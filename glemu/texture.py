@@ -563,6 +563,68 @@ def glGetTexLevelParameterfv(st, target, level, pname):
     return float(_level_param(st, target, level, pname))
 
 
+@gl_call(kind="read", immediate=True)
+def glGetTexImage(st, target, level, format, type, array=None):
+    """A level's texels (border included) in a colour format and type, as glReadPixels
+    packs pixels (but LUMINANCE is R), shaped as PyOpenGL shapes it: (width, height[,
+    components]) over the rows in memory order, (width[, components]) for 1D. GL 1.1 6.1.4
+    (table 6.1): a luminance or intensity texel reads as R with G = B = 0, missing alpha
+    (intensity's too) as 1."""
+    from .queries import _COLOR_FORMATS, _TYPES as READ_TYPES, color_pixels
+    check_enum(target, (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D))
+    if format not in _COLOR_FORMATS or type not in READ_TYPES:
+        raise Fail(E.GL_INVALID_ENUM)
+    level = int(level)
+    if level < 0 or level > MAX_LEVEL:
+        raise Fail(E.GL_INVALID_VALUE)
+    obj = texture_state(st).current(target)
+    img = obj.levels.get(level)
+    if img is None:
+        return None       # no image: GL writes nothing
+    unit = img.astype(np.float64)
+    base = obj.level_base.get(level)
+    if base in (T.BASE_LUMINANCE, T.BASE_LUMINANCE_ALPHA, T.BASE_INTENSITY):
+        unit[..., 1:3] = 0.0
+    if base == T.BASE_INTENSITY:
+        unit[..., 3] = 1.0
+    data = np.ascontiguousarray(color_pixels(unit, format, type, luminance_is_red=True))
+    comps = data.shape[-1]
+    shape = (data.shape[1],) if target == E.GL_TEXTURE_1D else (data.shape[1], data.shape[0])
+    return data.reshape(shape + ((comps,) if comps > 1 else ()))
+
+
+@gl_call()
+def glPrioritizeTextures(st, *args):
+    """PyOpenGL: glPrioritizeTextures(textures, priorities) or (n, textures, priorities);
+    priorities are clamped to [0, 1]; name 0 and unknown names are skipped."""
+    textures, priorities = args[-2], args[-1]
+    names = np.atleast_1d(np.asarray(textures, np.int64))
+    prios = np.atleast_1d(np.asarray(priorities, np.float64))
+    n = int(args[0]) if len(args) == 3 else len(names)
+    if n < 0:
+        raise Fail(E.GL_INVALID_VALUE)
+    ts = texture_state(st)
+    for t, p in zip(names[:n], prios[:n]):
+        obj = ts.objects.get(int(t))
+        if int(t) != 0 and obj is not None:
+            obj.priority = min(max(float(p), 0.0), 1.0)
+
+
+@gl_call(kind="read", immediate=True)
+def glAreTexturesResident(st, *args):
+    """Every texture is resident in a software renderer. PyOpenGL's forms: (textures),
+    (n, textures), (textures, residences), (n, textures, residences); it returns the
+    residences, all 1. Name 0 or a name that is not a texture is GL_INVALID_VALUE."""
+    counted = len(args) == 3 or (len(args) == 2 and np.ndim(args[0]) == 0)
+    names = np.atleast_1d(np.asarray(args[1] if counted else args[0], np.int64))
+    if counted:
+        names = names[:int(args[0])]
+    ts = texture_state(st)
+    if any(int(t) == 0 or int(t) not in ts.objects for t in names):
+        raise Fail(E.GL_INVALID_VALUE)
+    return np.ones(len(names), np.uint8)
+
+
 # --- environment ---------------------------------------------------------------------------
 def _set_env(st, target, pname, values):
     if target != E.GL_TEXTURE_ENV:

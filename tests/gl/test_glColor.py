@@ -65,6 +65,18 @@ def test_v_forms_take_numpy(ctx):
     assert _current() == pytest.approx([0.5, 0.25, 0.0, 1.0], abs=1e-6)
 
 
+@pytest.mark.parametrize("name, values, want", [
+    ("glColor3bv", [127, -128, 0], [1.0, -1.0, 1 / 255, 1.0]),
+    ("glColor4sv", [32767, 0, -32768, 32767], [1.0, 1 / 65535, -1.0, 1.0]),
+    ("glColor3iv", [2 ** 31 - 1, 0, -2 ** 31], [1.0, 1 / (2 ** 32 - 1), -1.0, 1.0]),
+    ("glColor3usv", [65535, 0, 13107], [1.0, 0.0, 0.2, 1.0]),
+    ("glColor4uiv", [2 ** 32 - 1, 0, 0, 2 ** 32 - 1], [1.0, 0.0, 0.0, 1.0]),
+])
+def test_integer_v_forms_scale_as_scalar_forms(ctx, name, values, want):
+    globals()[name](values)
+    assert _current() == pytest.approx(want, abs=1e-6)
+
+
 def test_integer_query_maps_linearly(ctx):
     """GL 1.5 6.1.2: colour components read as integers map [-1, 1] linearly onto the integer range."""
     glColor4ub(255, 128, 0, 255)

@@ -21,3 +21,12 @@ def test_float_normal_is_kept_unnormalised():
     new_ctx(4, 4)
     glNormal3f(0.0, 3.0, 4.0)
     np.testing.assert_allclose(glGetFloatv(GL_CURRENT_NORMAL), [0.0, 3.0, 4.0])
+
+
+@pytest.mark.parametrize("name, bits", [("glNormal3bv", 8), ("glNormal3sv", 16), ("glNormal3iv", 32)])
+def test_vector_forms_scale_as_scalar_forms(name, bits):
+    new_ctx(4, 4)
+    top = (1 << (bits - 1)) - 1
+    globals()[name](np.array([top, 0, -top - 1]))
+    np.testing.assert_allclose(glGetFloatv(GL_CURRENT_NORMAL), [1.0, 1.0 / ((1 << bits) - 1), -1.0],
+                               rtol=1e-6)

@@ -139,6 +139,58 @@ def test_triangles_cover_exactly_the_selected_region(case, rule):
     assert (got == want).all(), f"{int((got != want).sum())} of {len(pts)} sample points wrong"
 
 
+def random_polygons(seed, n_contours=4):
+    """Self-intersecting contours on a coarse grid (coordinates with 0-2 decimals): collinear
+    edges, repeated and nearly collinear crossing points, vertical runs."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for _ in range(n_contours):
+        pts = rng.uniform(-10, 10, (int(rng.integers(3, 25)), 2)).round(int(rng.integers(0, 3)))
+        out.append([(float(x), float(y), 0.0) for x, y in pts])
+    return out
+
+
+def random_shapes(n, seed):
+    rng = np.random.default_rng(seed)
+    out = []
+    for k in range(n):
+        x, y = rng.uniform(-10, 8, 2)
+        w, h = rng.uniform(0.5, 4, 2)
+        out.append(rect(x, y, x + w, y + h) if k % 2 else
+                   [(float(a), float(b), 0.0) for a, b in rng.uniform(-10, 10, (3, 2))])
+    return out
+
+
+LARGE = {
+    "star37": [star(0, 0, 10, n=37, step=18)],
+    "shapes60": random_shapes(60, 3),
+    **{f"grid_polygons_{k}": random_polygons(k) for k in (5, 6, 10, 22)},
+}
+
+
+@pytest.mark.parametrize("rule", list(RULES))
+@pytest.mark.parametrize("case", list(LARGE))
+def test_large_and_degenerate_inputs_cover_exactly_the_selected_region(case, rule):
+    """Many crossings; crossing points that round next to a line (the sweep's hard cases)."""
+    contours = LARGE[case]
+    prims, _, errors = tessellate(contours, rule)
+    assert errors == []
+    tris = triangles_of(prims)
+    pts = samples(contours, n=3000)
+    w = winding(contours, pts)
+    sign = 1
+    if sum(areas(np.array([[c[0], c[k], c[k + 1]] for k in range(1, len(c) - 1)], float)).sum()
+           for c in contours) < 0:
+        w, sign = -w, -1
+    want = np.array([RULES[rule](x) for x in w], int)
+    if len(tris):
+        assert (areas(tris) * sign > 0).all()
+        if sign < 0:
+            tris = tris[:, ::-1]
+    got = cover_count(tris, pts) if len(tris) else np.zeros(len(pts), int)
+    assert (got == want).all(), f"{int((got != want).sum())} of {len(pts)} sample points wrong"
+
+
 def test_given_normal_sets_orientation_and_sign():
     """With the normal -z, a counter-clockwise (in x, y) contour winds -1: POSITIVE draws nothing,
     NEGATIVE draws it with clockwise (in x, y) triangles."""

@@ -512,3 +512,50 @@ def test_many_contours_match_mesa(case, rule):
         assert_same_coverage(mesa.triangles(), ours.triangles(), empty=True)  # every point covered twice
     else:
         assert_same_coverage(mesa.triangles(), ours.triangles())
+
+
+def random_shapes(n, seed):
+    """n overlapping rectangles and triangles, counter-clockwise, inside the window."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for k in range(n):
+        if k % 2:
+            x, y = rng.uniform(4, 50), rng.uniform(4, 36)
+            w, h = rng.uniform(2, 10, 2)
+            out.append(rect(x, y, x + w, y + h))
+        else:
+            p = rng.uniform((4, 4), (60, 44), (3, 2))
+            tri = [(float(a), float(b), 0.0) for a, b in p]
+            out.append(tri if signed_areas(np.array([tri]))[0] > 0 else tri[::-1])
+    return out
+
+
+# Inputs large enough for the sweep and the intersection grid to matter (the silhouette of
+# a finer sphere, a many-contour union with hundreds of crossings, a star with 41 points).
+LARGE = {"sphere_16x24": lambda: sphere_silhouette_tris(16, 24),
+         "shapes_80": lambda: random_shapes(80, 7),
+         "shapes_150": lambda: random_shapes(150, 11),
+         "star41": lambda: [star(32.2, 24.1, 21.7, n=41, step=19)]}
+
+
+@requires_mesa
+@pytest.mark.parametrize("rule", ["GLU_TESS_WINDING_NONZERO", "GLU_TESS_WINDING_ODD",
+                                  "GLU_TESS_WINDING_ABS_GEQ_TWO"])
+@pytest.mark.parametrize("case", list(LARGE))
+def test_large_inputs_match_mesa(case, rule):
+    contours = LARGE[case]()
+    GLU, glemu = glu_modules()
+    mesa, ours = Run(GLU, contours, rule, boundary=True), Run(glemu, contours, rule, boundary=True)
+    assert mesa.errors == ours.errors == []
+    assert_same_loops(mesa.loops(), ours.loops())
+    mesa, ours = Run(GLU, contours, rule), Run(glemu, contours, rule)
+    mt, ot = mesa.triangles(), ours.triangles()
+    if case.startswith("sphere") and rule != "GLU_TESS_WINDING_NONZERO":
+        # The sphere's front and back cover every point twice: ODD draws nothing.
+        assert (len(mt) == 0) == (len(ot) == 0)
+        if len(mt):
+            assert_same_coverage(mt, ot)
+        return
+    assert (signed_areas(ot) > 0).all()
+    assert abs(signed_areas(mt).sum() - signed_areas(ot).sum()) < 1e-5 * abs(signed_areas(mt).sum())
+    assert_same_coverage(mt, ot)
