@@ -475,6 +475,32 @@ def glPixelMapusv(map, mapsize, values):
     _glPixelMap(map, mapsize, np.array(values, np.float64).ravel(), 65535.0)
 
 
+def _get_map(st, m, scale, dtype):
+    """A map's values as glGetPixelMap returns them: colour maps scaled to the integer
+    type's maximum (scale; 0: floats), index maps as they are."""
+    check_enum(m, PIXEL_MAPS)
+    v = pixel_map(st, m)
+    if scale and m in _COLOR_MAPS:
+        v = np.rint(v * scale)
+    info = np.iinfo(dtype) if np.issubdtype(dtype, np.integer) else None
+    return (np.clip(v, info.min, info.max) if info else v).astype(dtype)
+
+
+@gl_call(kind="read", immediate=True)
+def glGetPixelMapfv(st, map):
+    return _get_map(st, map, 0, np.float32)
+
+
+@gl_call(kind="read", immediate=True)
+def glGetPixelMapuiv(st, map):
+    return _get_map(st, map, 2.0 ** 32 - 1, np.uint32)
+
+
+@gl_call(kind="read", immediate=True)
+def glGetPixelMapusv(st, map):
+    return _get_map(st, map, 65535.0, np.uint16)
+
+
 @gl_call(kind="transform")
 def glPixelTransferf(st, pname, param):
     check_enum(pname, TRANSFER_DEFAULTS)
