@@ -47,12 +47,32 @@ SOLIDS = ([(_TETRA, (0, 0, 0))] +
           [(_CUBE, p) for p in ((-.5, .5, 0), (.5, .5, 0), (.5, -.5, 0), (-.5, -.5, 0))])
 
 
+def hull_equations(points):
+    """Edge lines (n, d) of the convex hull of 2D points, counter-clockwise, outward unit
+    normals: n . x + d <= 0 inside (Andrew's monotone chain)."""
+    pts = sorted(map(tuple, np.round(points, 12)))
+
+    def turns_left(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]) > 0
+
+    def chain(seq):
+        out = []
+        for p in seq:
+            while len(out) >= 2 and not turns_left(out[-2], out[-1], p):
+                out.pop()
+            out.append(p)
+        return out[:-1]
+    hull = np.array(chain(pts) + chain(pts[::-1]))
+    edges = np.roll(hull, -1, axis=0) - hull
+    normals = np.c_[edges[:, 1], -edges[:, 0]] / np.linalg.norm(edges, axis=1)[:, None]
+    return np.c_[normals, -(normals * hull).sum(axis=1)]
+
+
 def surfaces_covering(udangle=0.0, lrangle=0.0, margin=0.05):
     """Per pixel centre, the number of surfaces of the nine closed convex solids along its
     ray (identity projection: window = (eye + 1) * SIZE / 2): two (a front and a back face)
     for each solid whose silhouette, the convex hull of its projected corners, holds the
     centre; -1 where a centre is within `margin` pixels of a silhouette."""
-    from scipy.spatial import ConvexHull
     a, b = np.radians(lrangle), np.radians(udangle)
     ry = np.array([[np.cos(a), 0, np.sin(a)], [0, 1, 0], [-np.sin(a), 0, np.cos(a)]])
     rx = np.array([[1, 0, 0], [0, np.cos(b), -np.sin(b)], [0, np.sin(b), np.cos(b)]])
@@ -63,7 +83,7 @@ def surfaces_covering(udangle=0.0, lrangle=0.0, margin=0.05):
     for verts, pos in SOLIDS:
         eye = (verts + pos) @ (ry @ rx).T
         win = (eye[:, :2] + 1) * SIZE / 2
-        eq = ConvexHull(win).equations          # n . x + d <= 0 inside, |n| = 1
+        eq = hull_equations(win)                # n . x + d <= 0 inside, |n| = 1
         dist = (centres @ eq[:, :2].T + eq[:, 2]).max(axis=1)
         count += 2 * (dist < 0)
         unsure |= np.abs(dist) < margin
