@@ -22,3 +22,9 @@ CULL_NONE, CULL_FRONT, CULL_BACK, CULL_ALL = range(4)
 
 # Colour write mask bits.
 WRITE_R, WRITE_G, WRITE_B, WRITE_A = 1, 2, 4, 8
+
+# Logic ops are their own truth table: bit 0 is the result where source and destination
+# bits are (1, 1), bit 1 where (1, 0), bit 2 (0, 1), bit 3 (0, 0). GL's GL_CLEAR..GL_SET
+# are numbered this way, so a façade may pass (enum - GL_CLEAR). LOGIC_OFF: blending path.
+LOGIC_OFF = -1
+LOGIC_COPY = 3

@@ -164,9 +164,36 @@ def depth_stencil_update(word, zq, stencil_on, depth_on, sfunc, ref, vmask, sfai
     return new_word, zpassed
 
 
+@njit(cache=True, inline='always')
+def logic_op(op, s, d):
+    """The logic op `op` (a truth table, codes.py) on 8-bit source s and destination d."""
+    v = 0
+    if op & 1:
+        v |= s & d
+    if op & 2:
+        v |= s & ~d
+    if op & 4:
+        v |= ~s & d
+    if op & 8:
+        v |= ~s & ~d
+    return v & 255
+
+
 @njit(cache=True)
-def color_update(color, j, i, r, g, b, a, cmask, blend, srgb, drgb, sal, dal, cr, cg, cb, ca):
-    """Blending and the colour write mask for one fragment that passed every test."""
+def color_update(color, j, i, r, g, b, a, cmask, blend, srgb, drgb, sal, dal, cr, cg, cb, ca, logic):
+    """Blending or the logic op (logic >= 0; it replaces blending, GL 1.1 4.1.7), then the
+    colour write mask, for one fragment that passed every test."""
+    if logic >= 0:
+        # On the framebuffer's 8-bit values, converted as every colour write is.
+        if cmask & C.WRITE_R:
+            color[j, i, 0] = logic_op(logic, to_unorm8(r), np.int64(color[j, i, 0]))
+        if cmask & C.WRITE_G:
+            color[j, i, 1] = logic_op(logic, to_unorm8(g), np.int64(color[j, i, 1]))
+        if cmask & C.WRITE_B:
+            color[j, i, 2] = logic_op(logic, to_unorm8(b), np.int64(color[j, i, 2]))
+        if cmask & C.WRITE_A:
+            color[j, i, 3] = logic_op(logic, to_unorm8(a), np.int64(color[j, i, 3]))
+        return
     if blend:
         # The fragment colour is first converted to the framebuffer's 8-bit precision
         # (GL 1.5 2.14.9), then blended; llvmpipe agrees within one step this way.
@@ -236,5 +263,5 @@ def shade_fragment(i, j, zq, r, g, b, a, back, ist, fst, color, ds):
         color_update(color, j, i, r, g, b, a, cmask, ist[S.I_BLEND] != 0,
                      ist[S.I_BLEND_SRC_RGB], ist[S.I_BLEND_DST_RGB], ist[S.I_BLEND_SRC_A],
                      ist[S.I_BLEND_DST_A], fst[S.F_BLEND_COLOR], fst[S.F_BLEND_COLOR + 1],
-                     fst[S.F_BLEND_COLOR + 2], fst[S.F_BLEND_COLOR + 3])
+                     fst[S.F_BLEND_COLOR + 2], fst[S.F_BLEND_COLOR + 3], ist[S.I_LOGIC_OP])
     return True

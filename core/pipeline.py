@@ -52,11 +52,21 @@ def draw_triangles(fb, state, color, clip, attrs, tris, provoking):
     raster_serial(tri_i, tri_f, count, k, state.i, state.f, color, fb.depth_stencil, state.tex, state.tex_levels)
 
 
-def draw_lines_batch(fb, state, color, clip, attrs, segs, provoking):
+def draw_lines_batch(fb, state, color, clip, attrs, segs, provoking, restarts=None):
+    """restarts: optional per-segment flags, set where the line stipple counter restarts;
+    by default it restarts wherever a segment does not begin at the previous one's end
+    index (the separate segments of GL_LINES, a new strip or loop)."""
     if len(segs) == 0 or _empty_rect(state):
         return
     bind_framebuffer(state, fb)
-    draw_lines(clip, attrs, segs, provoking, state.i, state.f, color, fb.depth_stencil, state.tex, state.tex_levels)
+    r = _NO_RESTARTS if restarts is None else np.ascontiguousarray(restarts, np.int8)
+    if len(r) not in (0, len(segs)):
+        raise ValueError("restarts must have one flag per segment")
+    draw_lines(clip, attrs, segs, provoking, state.i, state.f, color, fb.depth_stencil, state.tex, state.tex_levels,
+               r)
+
+
+_NO_RESTARTS = np.zeros(0, np.int8)
 
 
 def draw_points_batch(fb, state, color, clip, attrs, idx):

@@ -10,8 +10,8 @@ centre x + 0.5 lies in it; rows likewise with yr and zy. So pixel x takes column
 floor((x + 0.5 - xr) / zx), which holds for negative zoom (flipped images) as well.
 
 Colour and depth pixels are fragments: scissor, alpha test, stencil test, depth test,
-blending and the masks, with fragment.py's helpers in shade_fragment's order. Stencil
-pixels skip every test but the scissor and pixel ownership and go to the stencil plane
+blending or the logic op, and the masks, with fragment.py's helpers in shade_fragment's
+order. Stencil pixels skip every test but the scissor and pixel ownership and go to the stencil plane
 through its write mask.
 """
 import numpy as np
@@ -74,6 +74,7 @@ def draw_fragment_rect(xs, cols, ys, rows, rgba, depth, present, zq_const, ist, 
     bsrgb, bdrgb = ist[S.I_BLEND_SRC_RGB], ist[S.I_BLEND_DST_RGB]
     bsa, bda = ist[S.I_BLEND_SRC_A], ist[S.I_BLEND_DST_A]
     cr, cg, cb, ca = fst[S.F_BLEND_COLOR], fst[S.F_BLEND_COLOR + 1], fst[S.F_BLEND_COLOR + 2], fst[S.F_BLEND_COLOR + 3]
+    logic = ist[S.I_LOGIC_OP]
     for jj in range(ys.shape[0]):
         j = ys[jj]
         if j < y0 or j >= y1:
@@ -106,7 +107,7 @@ def draw_fragment_rect(xs, cols, ys, rows, rgba, depth, present, zq_const, ist, 
             # Blending and the colour write mask.
             if cmask != 0:
                 color_update(color, j, i, rgba[r, c, 0], rgba[r, c, 1], rgba[r, c, 2], a, cmask, blend,
-                             bsrgb, bdrgb, bsa, bda, cr, cg, cb, ca)
+                             bsrgb, bdrgb, bsa, bda, cr, cg, cb, ca, logic)
 
 
 @njit(cache=True)

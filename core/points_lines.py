@@ -22,6 +22,9 @@ major-axis column (of a wide line too) takes the value at the line's point in th
 (measured against llvmpipe: near texel edges it agrees with this and not with projecting
 the pixel onto the line), and s = (s/w) / (q/w) stays perspective-correct. Untextured,
 unfogged points and lines skip all of it (a branch on uniform state per fragment).
+
+Line stipple (spec 3.4.2) counts as Mesa does (see draw_lines): whole pixels of each
+segment's major extent, restarting with each primitive.
 """
 import math
 
@@ -169,7 +172,9 @@ def _line_planes(planes, pa, pb, wa, wb, ua, va, du, dv, tc, k):
 
 
 @njit(cache=True)
-def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels):
+def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, restarts):
+    """restarts: per segment, nonzero where the line stipple counter starts again (a new
+    primitive); empty: inferred from the indices (see below)."""
     k = attrs.shape[1]
     ncomp = 4 + k
     cen = fst[S.F_PIXEL_CENTER]
@@ -189,9 +194,22 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels):
     planes = np.zeros((1, 3 * (2 + k)))
     tex_out = np.zeros(4)
     tex_tmp = np.zeros(4)
+    stipple = ist[S.I_LINE_STIPPLE] != 0
+    sfactor = max(np.int64(1), ist[S.I_LINE_STIPPLE_FACTOR])
+    spattern = ist[S.I_LINE_STIPPLE_PATTERN]
+    counter = np.int64(0)
     for s in range(segs.shape[0]):
         ia = segs[s, 0]
         ib = segs[s, 1]
+        # The stipple counter restarts with each primitive: a segment continues a strip or
+        # loop exactly when it starts at the vertex the previous one ended at (batches of
+        # separate glBegin/glEnd pairs and GL_LINES never share a vertex index).
+        if restarts.shape[0] == segs.shape[0]:
+            if restarts[s] != 0:
+                counter = 0
+        elif s == 0 or ia != segs[s - 1, 1]:
+            counter = 0
+        c0 = counter
         load_vertex(ends, 0, clip, attrs, ia)
         load_vertex(ends, 1, clip, attrs, ib)
         va = ends[0]
@@ -219,6 +237,12 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels):
         if d == 0.0:
             continue
         sdir = 1.0 if d > 0 else -1.0
+        # Mesa's stipple (gallium's draw stage) counts whole pixels of the major extent: the
+        # segment advances the counter by ceil(|d|), and a fragment takes the bit of the
+        # unit interval (n, n + 1] of major distance from the first vertex in which its
+        # diamond exit (a wide line: its column's far edge) lies. For a segment from one
+        # pixel centre to another this is the spec's one count per fragment.
+        counter = c0 + np.int64(math.ceil(abs(d)))
         # Candidate major-axis pixels: those whose diamond's far corner the segment reaches.
         if d > 0:
             m0 = int(math.floor(start - 0.5)) + 1
@@ -235,8 +259,11 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels):
                 col[a] = attrs[prov[s], a]
         if shade_tex and ist[S.I_TEXTURE] != 0:
             _line_planes(planes, pa, pb, wa, wb, ua, va_, du, dv, ist[S.I_TEX_COL], k)
-        for m in range(m0, m1 + 1):
+        for q in range(m1 - m0 + 1):
+            # In the direction of travel: the stipple counter runs from the first vertex.
+            m = m0 + q if d > 0 else m1 - q
             t = (m - start) / d
+            p_exit = 0.0
             if x_major:
                 minor = va_ + t * dv
             else:
@@ -252,6 +279,25 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels):
                     continue
                 p_exit = m + sdir * t_exit
                 if not ((p_exit - start) * sdir > 0.0 and (end - p_exit) * sdir >= 0.0):
+                    continue
+            if stipple:
+                # Count c is kept where bit floor(c / factor) mod 16 of the pattern is 1.
+                if width == 1:
+                    e = (p_exit - start) * sdir
+                else:
+                    # A stippled wide line is the stippled thin line widened (measured:
+                    # llvmpipe draws exactly the columns where the thin line has a fragment).
+                    nc = int(math.ceil(minor - 0.5))
+                    if minor - nc == 0.5:
+                        nc += 1
+                    tc = _diamond_exit(minor - nc, slope)
+                    if tc < 0.0:
+                        continue
+                    e = (m + sdir * tc - start) * sdir
+                    if not (e > 0.0 and e <= abs(d)):
+                        continue
+                c = c0 + max(np.int64(math.ceil(e)) - 1, np.int64(0))
+                if (spattern >> ((c // sfactor) & 15)) & 1 == 0:
                     continue
             z = za + t * (zb - za)
             zq = _quantise_depth(z, ist, fst)

@@ -42,6 +42,15 @@ I_FOG, I_FOG_MODE, I_FOG_COL = next(_i), next(_i), next(_i)
 I_SMOOTH_FROM = next(_i)
 I_CLIP_PLANES = next(_i)            # bit p: user clip plane p (F_CLIP_PLANE) enabled
 MAX_USER_PLANES = 6
+I_LOGIC_OP = next(_i)               # codes.LOGIC_OFF or a truth table (codes.py): replaces blending
+# Line stipple (spec 3.4.2): on/off, repeat factor, 16-bit pattern (bit 0 first).
+I_LINE_STIPPLE, I_LINE_STIPPLE_FACTOR, I_LINE_STIPPLE_PATTERN = next(_i), next(_i), next(_i)
+# Polygon stipple: on/off, then 32 row masks; bit (x mod 32) of row (y mod 32) set where
+# filled polygons produce fragments, x and y storage pixels.
+I_POLY_STIPPLE = next(_i)
+I_POLY_STIPPLE_ROWS = next(_i)
+for _ in range(31):
+    next(_i)
 N_ISTATE = next(_i)
 
 _f = iter(range(1000))
@@ -88,6 +97,10 @@ class PipelineState:
         i[I_COLOR_WRITE] = 15
         i[I_FRONT_POSITIVE] = 1
         i[I_SUBPIXEL_BITS] = 8
+        i[I_LOGIC_OP] = codes.LOGIC_OFF
+        i[I_LINE_STIPPLE_FACTOR] = 1
+        i[I_LINE_STIPPLE_PATTERN] = 0xFFFF
+        i[I_POLY_STIPPLE_ROWS:I_POLY_STIPPLE_ROWS + 32] = 0xFFFFFFFF
         f[F_Y_SIGN] = 1.0
         f[F_Z_SCALE] = 0.5
         f[F_Z_BIAS] = 0.5

@@ -243,12 +243,12 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
 
     Per span: depth and stencil for the whole span first (span.depth_stencil_span, which
     vectorises), then colour for the surviving pixels. The alpha test comes before the
-    stencil test, so with it on each fragment goes through fragment.shade_fragment's
-    steps one at a time instead. Texturing and fog (texture.texture_fog_fragment) come
-    before both, on the colour of each fragment that reaches the colour path (the spec
-    places them before the alpha test; no other stage before colour reads the colour).
-    State is read once into locals: stores to the buffers
-    could otherwise alias the state vectors and force reloads per pixel.
+    stencil test, and the polygon stipple before both, so with either on each fragment
+    goes through fragment.shade_fragment's steps one at a time instead. Texturing and
+    fog (texture.texture_fog_fragment) come before both, on the colour of each fragment
+    that reaches the colour path (the spec places them before the alpha test; no other
+    stage before colour reads the colour). State is read once into locals: stores to the
+    buffers could otherwise alias the state vectors and force reloads per pixel.
     """
     sub = ist[S.I_SUBPIXEL_BITS]
     one_i = np.int64(1) << sub
@@ -279,6 +279,14 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
     cg = fst[S.F_BLEND_COLOR + 1]
     cb = fst[S.F_BLEND_COLOR + 2]
     ca = fst[S.F_BLEND_COLOR + 3]
+    logic = ist[S.I_LOGIC_OP]
+    # Polygon stipple: a rasterization step (no fragment where the bit is 0), so it comes
+    # before every per-fragment test; with it on, each fragment takes the one-at-a-time path.
+    pstipple = ist[S.I_POLY_STIPPLE] != 0
+    srows = np.empty(32, np.int64)
+    for q in range(32):
+        srows[q] = ist[S.I_POLY_STIPPLE_ROWS + q] if pstipple else np.int64(0xFFFFFFFF)
+    one_by_one = alpha_test or pstipple
     front = face_params(ist, False)
     back = face_params(ist, True)
     alive = np.zeros(max(rx1 - rx0, 1), np.int64)
@@ -337,8 +345,11 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
                 continue
             zrow = pz0 + pzy * j
             wrow = pw0 + pwy * j
-            if alpha_test:
+            if one_by_one:
+                smask = srows[j & 31]
                 for i in range(lo, hi + 1):
+                    if (smask >> (i & 31)) & 1 == 0:
+                        continue
                     w_ = 1.0 / (wrow + pwx * i)
                     for a in range(k):
                         b3 = 6 + 3 * a
@@ -368,7 +379,7 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
                     r, g, b, a_ = texture_fog_fragment(i, j, tri_f, t, attr, r, g, b, a_, ist, fst,
                                                        tex, tex_levels, tex_out, tex_tmp)
                 color_update(color, j, i, r, g, b, a_, cmask, blend,
-                             srgb, drgb, sal, dal, cr, cg, cb, ca)
+                             srgb, drgb, sal, dal, cr, cg, cb, ca, logic)
 
 
 @njit(cache=True)

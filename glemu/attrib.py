@@ -3,12 +3,12 @@
 Each group names the GLState fields and glEnable capabilities it saves; a push stores a
 deep copy of those named by the mask, a pop restores exactly what its push saved. The
 stack holds MAX_ATTRIB_STACK_DEPTH entries (GL_STACK_OVERFLOW / GL_STACK_UNDERFLOW beyond).
-Groups without state in glemu (stipple patterns, evaluators) save nothing more than their
-enables. Texture, texgen and fog state live in glemu/texture.py, glemu/texgen.py and
-glemu/fog.py: their records are saved when they exist. GL_TEXTURE_BIT (table 6.15/6.16)
-saves the 1D and 2D bindings, the parameters of the objects bound then (filters, wraps,
-border colour, priority: not their images), the environment and the texgen modes and
-planes; a pop rebinds the saved names and restores those objects' parameters, skipping
+Groups without state in glemu (evaluators) save nothing more than their enables.
+Texture, texgen and fog state live in glemu/texture.py, glemu/texgen.py and glemu/fog.py:
+their records are saved when they exist. GL_TEXTURE_BIT (table 6.15/6.16) saves the 1D
+and 2D bindings, the parameters of the objects bound then (filters, wraps, border
+colour, priority: not their images), the environment and the texgen modes and planes; a
+pop rebinds the saved names and restores those objects' parameters, skipping
 an object deleted since (as Mesa).
 """
 import copy
@@ -27,11 +27,11 @@ GROUPS = {
     E.GL_CURRENT_BIT: (("color", "normal", "texcoord", "edge_flag", "raster_pos", "raster_valid",
                         "raster_color", "raster_distance"), ()),
     E.GL_POINT_BIT: (("point_size",), (E.GL_POINT_SMOOTH,)),
-    E.GL_LINE_BIT: (("line_width",), (E.GL_LINE_SMOOTH, E.GL_LINE_STIPPLE)),
+    E.GL_LINE_BIT: (("line_width", "line_stipple"), (E.GL_LINE_SMOOTH, E.GL_LINE_STIPPLE)),
     E.GL_POLYGON_BIT: (("cull_face", "front_face", "polygon_mode", "polygon_offset"),
                        (E.GL_CULL_FACE, E.GL_POLYGON_SMOOTH, E.GL_POLYGON_STIPPLE, E.GL_POLYGON_OFFSET_FILL,
                         E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT)),
-    E.GL_POLYGON_STIPPLE_BIT: ((), ()),
+    E.GL_POLYGON_STIPPLE_BIT: (("polygon_stipple",), ()),
     E.GL_PIXEL_MODE_BIT: (("read_buffer", "pixel_zoom", "pixel_transfer", "pixel_maps"), ()),
     E.GL_LIGHTING_BIT: (("lighting", "shade_model"), (E.GL_LIGHTING, E.GL_COLOR_MATERIAL) + _LIGHTS),
     E.GL_FOG_BIT: (("_fog",), (E.GL_FOG,)),
@@ -44,11 +44,11 @@ GROUPS = {
     E.GL_TRANSFORM_BIT: (("matrix_mode", "clip_planes"), (E.GL_NORMALIZE, E.GL_RESCALE_NORMAL) + _CLIP_PLANES),
     E.GL_ENABLE_BIT: (("enabled",), ()),
     E.GL_COLOR_BUFFER_BIT: (("clear_color", "color_mask", "alpha_func", "alpha_ref", "blend_src",
-                             "blend_dst", "blend_color", "draw_buffer"),
+                             "blend_dst", "blend_color", "draw_buffer", "logic_op"),
                             (E.GL_ALPHA_TEST, E.GL_BLEND, E.GL_DITHER, E.GL_COLOR_LOGIC_OP,
                              E.GL_INDEX_LOGIC_OP)),
     E.GL_HINT_BIT: (("hints",), ()),
-    E.GL_EVAL_BIT: ((), (E.GL_AUTO_NORMAL,) + tuple(range(E.GL_MAP1_COLOR_4, E.GL_MAP1_VERTEX_4 + 1))
+    E.GL_EVAL_BIT: (("_eval_grid",), (E.GL_AUTO_NORMAL,) + tuple(range(E.GL_MAP1_COLOR_4, E.GL_MAP1_VERTEX_4 + 1))
                     + tuple(range(E.GL_MAP2_COLOR_4, E.GL_MAP2_VERTEX_4 + 1))),
     E.GL_LIST_BIT: (("list_base",), ()),
     E.GL_TEXTURE_BIT: (("_texture", "_texgen"), (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D) + _TEXGEN),
@@ -87,6 +87,12 @@ def _save_field(st, name):
     if name == "_texgen":
         from .texgen import texgen_state
         return copy.deepcopy(texgen_state(st))
+    if name in _LAZY:
+        # Made by their own modules on first use: a push before then saves the default.
+        return getattr(st, name) if hasattr(st, name) else _lazy_default(name)
+    if name == "_eval_grid":
+        from .evaluators import grid_state
+        return grid_state(st)
     if not hasattr(st, name):
         return _MISSING
     return copy.deepcopy(getattr(st, name))
@@ -105,6 +111,17 @@ def _restore_field(st, name, value):
 
 
 _MISSING = object()
+
+
+def _lazy_default(name):
+    """The initial value of a field its module makes on first use (imported here: those
+    modules register with glemu/queries.py, which imports this one)."""
+    from . import logicop, stipple
+    return {"line_stipple": stipple.DEFAULT_LINE_STIPPLE, "polygon_stipple": stipple.DEFAULT_POLYGON_STIPPLE,
+            "logic_op": logicop.DEFAULT_LOGIC_OP}[name]
+
+
+_LAZY = ("line_stipple", "polygon_stipple", "logic_op")
 
 
 @gl_call()

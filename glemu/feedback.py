@@ -1,5 +1,8 @@
 """glFeedbackBuffer, glRenderMode, glPassThrough (spec 5.3), with PyOpenGL's conventions.
 
+glRenderMode also enters and leaves selection (spec 5.2), whose state and records live
+in glemu/select.py.
+
 In GL_FEEDBACK mode nothing is rasterized: GLState.flush hands each batch to
 `feedback_batch`, which runs core/feedback.py's clipping, projection and culling and
 appends the tokens and vertex values (float32, as the C buffer holds them).
@@ -81,21 +84,28 @@ def glFeedbackBuffer(st, size, type, buffer=None):
 @gl_call(kind="read", immediate=True)
 def glRenderMode(st, mode):
     check_enum(mode, (E.GL_RENDER, E.GL_FEEDBACK, E.GL_SELECT))
-    if mode == E.GL_SELECT:
-        raise Fail(E.GL_INVALID_OPERATION)   # selection is not implemented (yet)
+    from . import select   # here: select registers its queries once queries.py is loaded
     f = _fb(st)
     if mode == E.GL_FEEDBACK and f.buffer is None:
+        raise Fail(E.GL_INVALID_OPERATION)
+    if mode == E.GL_SELECT and select.select_state(st).buffer is None:
         raise Fail(E.GL_INVALID_OPERATION)
     old = st.render_mode
     result = 0
     if old == E.GL_FEEDBACK:
         result = _finish(f)
+    elif old == E.GL_SELECT:
+        result = select.leave(st)
+    if mode == E.GL_SELECT:
+        select.enter(st)
     st.render_mode = mode
     f.chunks, f.count = [], 0
-    if old != E.GL_FEEDBACK or not raise_errors():
+    if old == E.GL_RENDER or not raise_errors():
         return result
     if result < 0:
         raise GLError(E.GL_STACK_OVERFLOW, "glRenderMode", (mode,))
+    if old == E.GL_SELECT:
+        return select.parse_select(select.select_state(st).buffer, result)
     return parse_feedback(f.buffer, result, f.type)
 
 

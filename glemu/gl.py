@@ -30,6 +30,8 @@ from .fog import *  # noqa: F401,F403
 from .fog import __all__ as _fog_all
 from .feedback import *  # noqa: F401,F403
 from .feedback import __all__ as _feedback_all
+from .select import *  # noqa: F401,F403
+from .select import __all__ as _select_all
 from .polygon import *  # noqa: F401,F403
 from .polygon import __all__ as _polygon_all
 from .clipping import *  # noqa: F401,F403
@@ -38,6 +40,12 @@ from .attrib import *  # noqa: F401,F403
 from .attrib import __all__ as _attrib_all
 from .arrays import *  # noqa: F401,F403
 from .arrays import __all__ as _arrays_all
+from .evaluators import *  # noqa: F401,F403
+from .evaluators import __all__ as _evaluators_all
+from .logicop import *  # noqa: F401,F403
+from .logicop import __all__ as _logicop_all
+from .stipple import *  # noqa: F401,F403
+from .stipple import __all__ as _stipple_all
 from .state import BLEND_FACTORS, COMPARE, MAX_VIEWPORT_DIM, STENCIL_OPS
 
 
@@ -209,6 +217,8 @@ _CLEAR_BITS = E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT | E.GL_STENCIL_BUFFE
 def glClear(st, mask):
     if mask & ~_CLEAR_BITS:
         raise Fail(E.GL_INVALID_VALUE)
+    if st.render_mode != E.GL_RENDER:
+        return      # feedback and selection produce no pixels, cleared ones neither (as Mesa)
     fb = st.ctx.fb
     # glClear honours the scissor box (not the viewport) and every write mask.
     rect = (0, 0, fb.width, fb.height)
@@ -244,6 +254,8 @@ def glAccum(st, op, value):
     fb = st.ctx.fb
     if fb.accum is None:
         raise Fail(E.GL_INVALID_OPERATION)
+    if st.render_mode != E.GL_RENDER:
+        return      # as glClear: no pixels change in feedback or selection (as Mesa)
     # Like glClear, the accumulation operations are limited by the scissor box only.
     rect = (0, 0, fb.width, fb.height)
     if st.enabled[E.GL_SCISSOR_TEST]:
@@ -273,4 +285,5 @@ __all__ = sorted(
     + [n for n, v in dict(globals()).items() if n.startswith("gl") and callable(v)]
     + list(_immediate_all) + list(_lists_all) + list(_lighting_all) + list(_matrices_all) + list(_queries_all)
     + list(_pixels_all) + list(_feedback_all) + list(_texture_all) + list(_texgen_all) + list(_fog_all)
-    + list(_polygon_all) + list(_clipping_all) + list(_attrib_all) + list(_arrays_all))
+    + list(_polygon_all) + list(_clipping_all) + list(_attrib_all) + list(_arrays_all)
+    + list(_logicop_all) + list(_stipple_all) + list(_select_all))

@@ -9,6 +9,10 @@ from .tess import *  # noqa: F401,F403
 from .tess import __all__ as _tess_all
 from .quadrics import *  # noqa: F401,F403
 from .quadrics import __all__ as _quadrics_all
+from .glu_project import *  # noqa: F401,F403
+from .glu_project import __all__ as _glu_project_all
+from .pixels import _FORMAT_COMPONENTS, _INDEX_FORMATS, _TYPES, _state_now, _unpack
+from .texture import MAX_TEXTURE_SIZE, _box_scale, _halve, _nearest_power, glTexImage1D
 from .texture import gluBuild2DMipmaps  # noqa: F401
 
 GLU_FALSE = 0
@@ -65,4 +69,129 @@ def gluErrorString(code):
     return _GLU_ERRORS.get(code)
 
 
-__all__ = sorted(set([n for n in dir() if n.startswith(("glu", "GLU_"))] + list(_quadrics_all) + list(_tess_all)))
+# --- gluScaleImage, gluBuild1DMipmaps ---------------------------------------------------------
+# libGLU (mipmap.c) works on 16-bit components: each type enters and leaves through these
+# conversions (fill_image, empty_image; index formats keep their values).
+GLU_INVALID_ENUM = 100900
+GLU_INVALID_VALUE = 100901
+_TO_USHORT = {E.GL_UNSIGNED_BYTE: lambda v: v * 257, E.GL_BYTE: lambda v: v * 516,
+              E.GL_UNSIGNED_SHORT: lambda v: v, E.GL_SHORT: lambda v: v * 2,
+              E.GL_UNSIGNED_INT: lambda v: v >> 16, E.GL_INT: lambda v: v >> 15,
+              E.GL_FLOAT: lambda v: np.trunc(np.clip(v * 65535.0, 0, 65535))}
+_FROM_USHORT = {E.GL_UNSIGNED_BYTE: lambda v: v >> 8, E.GL_BYTE: lambda v: v >> 9,
+                E.GL_UNSIGNED_SHORT: lambda v: v, E.GL_SHORT: lambda v: v >> 1,
+                E.GL_UNSIGNED_INT: lambda v: v * 65537, E.GL_INT: lambda v: (v * 65537) // 2,
+                E.GL_FLOAT: lambda v: v / np.float32(65535.0)}
+
+
+def _to_ushort(img, type, index):
+    v = img.astype(np.float64 if type == E.GL_FLOAT else np.int64)
+    if index:
+        return np.clip(v, 0, 65535).astype(np.int64)
+    return np.clip(_TO_USHORT[type](v), 0, 65535).astype(np.int64)
+
+
+def _magnify_weights(n0, n):
+    """libGLU's weights along an enlarged axis: a box one input pixel wide centred on the
+    output pixel's centre, wrapping around the edges (its `% widthin`)."""
+    low = (np.arange(n) + 0.5) * (n0 / n) - 0.5
+    i0 = np.floor(low).astype(np.int64)
+    frac = low - i0
+    m = np.zeros((n, n0))
+    np.add.at(m, (np.arange(n), i0 % n0), 1.0 - frac)
+    np.add.at(m, (np.arange(n), (i0 + 1) % n0), frac)
+    return m
+
+
+def _scale_internal(img, w, h):
+    """libGLU scale_internal on (h0, w0, c) 16-bit values: 2:1 in both directions halves
+    ((a + b + c + d + 2) / 4); otherwise each output pixel is the area-weighted box filter
+    of the input under it (as _box_scale) along shrinking axes, and a one-pixel box (a
+    linear blend of two neighbours) along enlarging ones, stored as (sum + 0.5) / area,
+    truncated."""
+    h0, w0 = img.shape[:2]
+    if w0 == 2 * w and h0 == 2 * h:
+        return _halve(img, True)
+    v = _box_scale(img.astype(np.float64), min(w, w0), min(h, h0))
+    if w > w0:
+        v = np.einsum("xi,yic->yxc", _magnify_weights(w0, w), v)
+    if h > h0:
+        v = np.einsum("yi,ixc->yxc", _magnify_weights(h0, h), v)
+    area = max(h0 / h, 1.0) * max(w0 / w, 1.0)
+    return np.floor(v + 0.5 / area).astype(np.int64)
+
+
+def _pack_into(st, img, type, out):
+    """Write the (h, w, c) image into the client buffer `out` as glReadPixels would pack it
+    (alignment, row length, skips)."""
+    h, w, c = img.shape
+    dt = np.dtype(_TYPES[type])
+    ps = st.pixel_store
+    row_len = ps.get(E.GL_PACK_ROW_LENGTH, 0) or w
+    align = ps.get(E.GL_PACK_ALIGNMENT, 4)
+    stride = c * row_len * dt.itemsize
+    if dt.itemsize < align:
+        stride = -(-stride // align) * align
+    offset = ps.get(E.GL_PACK_SKIP_ROWS, 0) * stride + ps.get(E.GL_PACK_SKIP_PIXELS, 0) * c * dt.itemsize
+    dst = np.frombuffer(out, np.uint8) if not isinstance(out, np.ndarray) else out.reshape(-1).view(np.uint8)
+    rows = img.astype(dt).reshape(h, w * c).view(np.uint8)
+    for y in range(h):      # one slice per row: rows may be padded
+        dst[offset + y * stride:offset + y * stride + rows.shape[1]] = rows[y]
+
+
+def gluScaleImage(format, wIn, hIn, typeIn, dataIn, wOut, hOut, typeOut, dataOut):
+    """Scale an image as libGLU does (see _scale_internal), reading dataIn with the unpack
+    state and writing dataOut (a writable buffer: numpy array, bytearray, ctypes array)
+    with the pack state. Returns 0, or a GLU error code. Packed pixel types are not
+    supported (GLU_INVALID_ENUM)."""
+    if 0 in (wIn, hIn, wOut, hOut):
+        return 0
+    if min(wIn, hIn, wOut, hOut) < 0:
+        return GLU_INVALID_VALUE
+    if format not in _FORMAT_COMPONENTS or format == E.GL_DEPTH_COMPONENT or \
+            typeIn not in _TYPES or typeOut not in _TYPES:
+        return GLU_INVALID_ENUM
+    st = _state_now()
+    index = format in _INDEX_FORMATS
+    img = _to_ushort(_unpack(st, int(wIn), int(hIn), _FORMAT_COMPONENTS[format], typeIn, dataIn), typeIn, index)
+    out = _scale_internal(img, int(wOut), int(hOut))
+    _pack_into(st, out if index else _FROM_USHORT[typeOut](out), typeOut, dataOut)
+    return 0
+
+
+def gluBuild1DMipmaps(target, internalFormat, width, format, type, data):
+    """Every level of a 1D texture, as libGLU builds them: the row scaled to the nearest
+    power of two, then each level scaled from the one before (2:1, (a + b + 0.5) / 2),
+    all in 16-bit components, uploaded as GL_UNSIGNED_SHORT."""
+    if width < 1:
+        return GLU_INVALID_VALUE
+    if format not in _FORMAT_COMPONENTS or format in _INDEX_FORMATS or format == E.GL_DEPTH_COMPONENT \
+            or type not in _TYPES:
+        return GLU_INVALID_ENUM
+    st = _state_now()
+    row = _to_ushort(_unpack(st, int(width), 1, _FORMAT_COMPONENTS[format], type, data), type, False)
+    w = min(_nearest_power(int(width)), MAX_TEXTURE_SIZE)
+    saved = dict(st.pixel_store)
+    # libGLU uploads its own buffers with alignment 2 and no skips.
+    for p, v in ((E.GL_UNPACK_ALIGNMENT, 2), (E.GL_UNPACK_ROW_LENGTH, 0), (E.GL_UNPACK_SKIP_ROWS, 0),
+                 (E.GL_UNPACK_SKIP_PIXELS, 0), (E.GL_UNPACK_SWAP_BYTES, 0)):
+        st.pixel_store[p] = v
+    try:
+        level = 0
+        while True:
+            if row.shape[1] != w:
+                row = _scale_internal(row, w, 1)
+            glTexImage1D(target, level, internalFormat, w, 0, format, E.GL_UNSIGNED_SHORT,
+                         row.astype(np.uint16).tobytes())
+            if w == 1:
+                break
+            w //= 2
+            level += 1
+    finally:
+        st.pixel_store.clear()
+        st.pixel_store.update(saved)
+    return 0
+
+
+__all__ = sorted(set([n for n in dir() if n.startswith(("glu", "GLU_"))] + list(_quadrics_all) + list(_tess_all)
+                     + list(_glu_project_all)))

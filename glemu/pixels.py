@@ -16,6 +16,7 @@ from . import context
 from . import enums as E
 from ._call import Fail, check_enum, gl_call
 from .feedback import feedback_pixels
+from .select import raster_hit
 from .lighting import light_vertices
 from .state import transform
 
@@ -82,6 +83,7 @@ def _set_raster(st, x, y, z, w):
     if st.enabled[E.GL_LIGHTING]:
         lit = light_vertices(st, obj, np.array([st.normal], np.float64), color, [(0, 1, mvp, modelview)])
     st.raster_color = tuple(float(c) for c in np.clip(color[0] if lit is None else lit[0, :4], 0.0, 1.0))
+    raster_hit(st)
 
 
 def _set_window_pos(st, x, y, z=0.0):
@@ -93,6 +95,7 @@ def _set_window_pos(st, x, y, z=0.0):
     st.raster_valid = True
     st.raster_distance = 0.0
     st.raster_color = tuple(min(max(float(c), 0.0), 1.0) for c in st.color)
+    raster_hit(st)
 
 
 def _make_raster_pos(n, suffix):
@@ -347,6 +350,8 @@ def _glDrawPixels(st, width, height, format, type, img):
         raise Fail(E.GL_INVALID_OPERATION)
     if st.render_mode == E.GL_FEEDBACK:
         return feedback_pixels(st, E.GL_DRAW_PIXEL_TOKEN)
+    if st.render_mode == E.GL_SELECT:
+        return          # no fragments and, as Mesa, no hit (spec 5.2 leaves pixels out)
     if not st.raster_valid or width == 0 or height == 0:
         return
     if format == E.GL_STENCIL_INDEX:
@@ -373,6 +378,8 @@ def glCopyPixels(st, x, y, width, height, type):
         raise Fail(E.GL_INVALID_OPERATION)
     if st.render_mode == E.GL_FEEDBACK:
         return feedback_pixels(st, E.GL_COPY_PIXEL_TOKEN)
+    if st.render_mode == E.GL_SELECT:
+        return
     if not st.raster_valid or width == 0 or height == 0:
         return
     x, y, width, height = int(x), int(y), int(width), int(height)
@@ -416,7 +423,7 @@ def _glBitmap(st, width, height, xorig, yorig, xmove, ymove, bits):
     xr, yr, zr, wr = st.raster_pos
     if st.render_mode == E.GL_FEEDBACK:
         feedback_pixels(st, E.GL_BITMAP_TOKEN)
-    elif bits is not None:
+    elif bits is not None and st.render_mode == E.GL_RENDER:
         rgba = np.broadcast_to(_raster_color(st), (height, width, 4))
         fb = st.ctx.fb
         origin = (float(np.floor(xr - float(xorig))), float(np.floor(yr - float(yorig))))

@@ -225,13 +225,14 @@ def draw_polygons(st, fb, ps, color, clip, attrs, tris, prov, edges):
             c = np.ascontiguousarray(c.reshape(-1, 3, 4)[keep_t].reshape(-1, 4))
             a = np.ascontiguousarray(a.reshape(-1, 3, a.shape[1])[keep_t].reshape(-1, a.shape[1]))
             e, pid, rank = e[keep_t], pid[keep_t], rank[keep_t]
-        ti, k, _ = ordered_edges(e, pid, rank)
+        ti, k, first = ordered_edges(e, pid, rank)
         if as_lines:
             segs = np.stack([3 * ti + k, 3 * ti + (k + 1) % 3], axis=1).astype(np.int32)
             if len(segs):
                 # Flat shading: the triangle's attributes are its provoking vertex's (set
-                # in every corner by face_colours), so either end serves.
-                pipeline.draw_lines_batch(fb, ps, color, c, a, segs, segs[:, 0].copy())
+                # in every corner by face_colours), so either end serves. The line stipple
+                # restarts once per polygon and runs on over its triangles' edges (Mesa).
+                pipeline.draw_lines_batch(fb, ps, color, c, a, segs, segs[:, 0].copy(), restarts=first)
         else:
             pc, pa = edge_start_points(c, a, 3 * ti + k, 3 * ti + (k + 1) % 3)
             if len(pc):

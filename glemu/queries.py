@@ -12,6 +12,10 @@ from . import fog as _fog
 from . import pixels as _pixels
 from . import attrib as _attrib
 from . import arrays as _arrays
+from . import evaluators as _evaluators
+from . import select as _select
+from . import logicop as _logicop
+from . import stipple as _stipple
 from . import texture as _texture
 from ._call import Fail, check_enum, gl_call
 from .state import MAX_STACK, MAX_VIEWPORT_DIM
@@ -161,6 +165,11 @@ _GETTERS.update({
 })
 # Vertex arrays and the client attribute stack (glemu/arrays.py).
 _GETTERS.update(_arrays.GETTERS)
+# Evaluator grids and limits (glemu/evaluators.py).
+_GETTERS.update(_evaluators.GETTERS)
+_GETTERS.update(_select.GETTERS)
+_GETTERS.update(_logicop.GETTERS)
+_GETTERS.update(_stipple.GETTERS)
 for _cap in list(__import__("glemu.state", fromlist=["CAPABILITIES"]).CAPABILITIES):
     _GETTERS.setdefault(_cap, ("b", (lambda c: lambda st: (st.enabled[c],))(_cap)))
 

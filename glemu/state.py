@@ -228,6 +228,10 @@ class GLState:
         f[S.F_Z_SCALE] = 0.5
         f[S.F_Z_BIAS] = 0.5
         f[S.F_Z_CLIP_MIN] = -1.0
+        # Logic op and the line and polygon stipples (glemu/logicop.py, glemu/stipple.py).
+        from . import logicop, stipple
+        logicop.apply_pipeline_state(self, ps)
+        stipple.apply_pipeline_state(self, ps)
         # Texturing and fog (glemu/texture.py, glemu/fog.py); flush names their columns.
         from . import fog, texture
         self.texturing = texture.apply_pipeline_state(self, ps)
@@ -369,6 +373,10 @@ class GLState:
             tex = transform(_stack(batches, 3, 4), self.stacks[E.GL_TEXTURE][-1])
             edges = _edge_masks(batches) if kind == "triangles" else None
             feedback_batch(self, ps, kind, clip, attrs, idx, prov, tex, edges)
+            return
+        if self.render_mode == E.GL_SELECT:
+            from .select import select_batch
+            select_batch(self, ps, kind, clip, attrs, idx, prov)
             return
         attrs = self._texture_fog_columns(ps, attrs, batches, v, groups)
         if kind == "triangles" and self.polygon_mode == (E.GL_FILL, E.GL_FILL):

@@ -13,8 +13,8 @@ lists record it), in GLUT's float types (float32 where the C code uses GLfloat):
   glPolygonMode(GL_FRONT_AND_BACK, GL_LINE) inside glPushAttrib(GL_POLYGON_BIT) where glemu
   has those calls, otherwise each quad of the strip as a GL_LINE_LOOP (the same edges).
 - the teapot: GLUT evaluates its 32 Bezier patches with glMap2f/glMapGrid2f/glEvalMesh2
-  and GL_AUTO_NORMAL. glemu has no evaluators, so the same evaluation is done here in numpy
-  and emitted exactly as GL's glEvalMesh2 is defined (GL 1.1 section 5.1): for GL_FILL one
+  and GL_AUTO_NORMAL. The same evaluation is done here with glemu/evaluators.py's numpy
+  evaluator and emitted exactly as GL's glEvalMesh2 is defined (GL 1.1 section 5.1): for GL_FILL one
   quad strip per row of the grid, each vertex (u, v) = (j/n, i/n) with texture coordinate
   (u, v) from GLUT's bilinear texture map and normal dP/du x dP/dv normalized (GL_AUTO_NORMAL;
   zero where the patch is degenerate); for GL_LINE the rows and then the columns as line
@@ -332,26 +332,12 @@ def teapot_control_patches():
     return out
 
 
-def _bernstein(t):
-    t = np.asarray(t, np.float64)
-    s = 1 - t
-    b = np.stack([s ** 3, 3 * t * s * s, 3 * t * t * s, t ** 3], axis=-1)
-    db = np.stack([-3 * s * s, 3 * s * s - 6 * t * s, 6 * t * s - 3 * t * t, 3 * t * t], axis=-1)
-    return b, db
-
-
 def eval_patch_grid(patch, n):
     """Position, normal and texture coordinate at (u, v) = (a/n, b/n), a, b = 0..n, as GL's
     evaluators with GL_AUTO_NORMAL give them: arrays indexed [b (v), a (u)]."""
+    from ..evaluators import patch_grid
     g = np.arange(n + 1) / n          # i * du + u1 with u1 = 0, du = 1 / n
-    bu, dbu = _bernstein(g)
-    cp = patch.astype(np.float64)
-    pos = np.einsum("bj,ak,jkc->bac", bu, bu, cp)
-    du = np.einsum("bj,ak,jkc->bac", bu, dbu, cp)
-    dv = np.einsum("bj,ak,jkc->bac", dbu, bu, cp)
-    nrm = np.cross(du, dv)
-    ln = np.linalg.norm(nrm, axis=-1, keepdims=True)
-    nrm = np.where(ln > 0, nrm / np.where(ln > 0, ln, 1), 0.0)
+    pos, nrm = patch_grid(patch.transpose(1, 0, 2), n)     # GLUT's points are [v][u]
     uu, vv = np.meshgrid(g, g)         # [b, a]: u = a / n, v = b / n
     tex = np.stack([uu, vv], axis=-1)  # GLUT's texture map is the bilinear (0,0),(1,0),(0,1),(1,1)
     return pos.astype(_f), nrm.astype(_f), tex.astype(_f)
