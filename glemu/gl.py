@@ -286,4 +286,4 @@ __all__ = sorted(
     + list(_immediate_all) + list(_lists_all) + list(_lighting_all) + list(_matrices_all) + list(_queries_all)
     + list(_pixels_all) + list(_feedback_all) + list(_texture_all) + list(_texgen_all) + list(_fog_all)
     + list(_polygon_all) + list(_clipping_all) + list(_attrib_all) + list(_arrays_all)
-    + list(_logicop_all) + list(_stipple_all) + list(_select_all))
+    + list(_logicop_all) + list(_stipple_all) + list(_select_all) + list(_evaluators_all))
