@@ -9,16 +9,8 @@ import pytest
 
 from glemu import *  # noqa: F401,F403
 
+from evalhelpers import de_casteljau, feedback_points, object_xyz
 from glhelpers import new_ctx
-
-
-def feedback_points(draw):
-    glViewport(0, 0, 2, 2)
-    glFeedbackBuffer(4000, GL_4D_COLOR_TEXTURE)
-    glRenderMode(GL_FEEDBACK)
-    draw()
-    recs = glRenderMode(GL_RENDER)
-    return [r[1] for r in recs if r[0] == GL_POINT_TOKEN]
 
 
 def points(*calls):

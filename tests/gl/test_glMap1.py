@@ -8,28 +8,8 @@ import pytest
 
 from glemu import *  # noqa: F401,F403
 
+from evalhelpers import de_casteljau, feedback_points, object_xyz
 from glhelpers import assert_raises_gl, new_ctx
-
-
-def de_casteljau(points, t):
-    p = np.array(points, np.float64)
-    while len(p) > 1:
-        p = (1 - t) * p[:-1] + t * p[1:]
-    return p[0]
-
-
-def feedback_points(draw):
-    glViewport(0, 0, 2, 2)
-    glFeedbackBuffer(4000, GL_4D_COLOR_TEXTURE)
-    glRenderMode(GL_FEEDBACK)
-    draw()
-    recs = glRenderMode(GL_RENDER)
-    return [r[1] for r in recs if r[0] == GL_POINT_TOKEN]
-
-
-def object_xyz(v):
-    x, y, z = np.asarray(v.vertex[:3], np.float64)
-    return np.array([x - 1, y - 1, 2 * z - 1])
 
 
 CURVE = [[-0.8, -0.5, 0.0], [-0.3, 0.9, 0.2], [0.4, -0.7, -0.1], [0.8, 0.6, 0.3]]

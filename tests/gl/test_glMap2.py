@@ -8,33 +8,13 @@ import pytest
 
 from glemu import *  # noqa: F401,F403
 
+from evalhelpers import de_casteljau, feedback_points, object_xyz
 from glhelpers import assert_raises_gl, new_ctx
-
-
-def de_casteljau(points, t):
-    p = np.array(points, np.float64)
-    while len(p) > 1:
-        p = (1 - t) * p[:-1] + t * p[1:]
-    return p[0]
 
 
 def surface(points, s, t):
     rows = [de_casteljau(row, t) for row in np.asarray(points, np.float64)]   # along v
     return de_casteljau(rows, s)                                              # then u
-
-
-def feedback_points(draw):
-    glViewport(0, 0, 2, 2)
-    glFeedbackBuffer(4000, GL_4D_COLOR_TEXTURE)
-    glRenderMode(GL_FEEDBACK)
-    draw()
-    recs = glRenderMode(GL_RENDER)
-    return [r[1] for r in recs if r[0] == GL_POINT_TOKEN]
-
-
-def object_xyz(v):
-    x, y, z = np.asarray(v.vertex[:3], np.float64)
-    return np.array([x - 1, y - 1, 2 * z - 1])
 
 
 def eval_point(u, v):
