@@ -9,7 +9,7 @@ import pytest
 
 from glemu import *  # noqa: F401,F403
 
-from evalhelpers import de_casteljau, feedback_points, object_xyz
+from evalhelpers import feedback_points
 from glhelpers import new_ctx
 
 
