@@ -56,14 +56,19 @@ def _fb(st):
     return f
 
 
-def _as_float32_view(buffer, size):
+def buffer_view(buffer, dtype, kinds, call):
+    """The caller's buffer as a flat array of dtype sharing its memory, for the results
+    glFeedbackBuffer (float32) and glSelectBuffer (uint32) write: a contiguous numpy array
+    of that item size and of a dtype kind in `kinds` (viewed as dtype), a ctypes array,
+    or any buffer object."""
     if isinstance(buffer, np.ndarray):
-        if buffer.dtype != np.float32 or not buffer.flags.c_contiguous:
-            raise TypeError("glFeedbackBuffer needs a contiguous float32 array")
-        return buffer.reshape(-1)
+        if buffer.dtype.itemsize != np.dtype(dtype).itemsize or buffer.dtype.kind not in kinds \
+                or not buffer.flags.c_contiguous:
+            raise TypeError(f"{call} needs a contiguous {np.dtype(dtype).name} array")
+        return buffer.reshape(-1).view(dtype)
     if isinstance(buffer, ctypes.Array):
-        return np.frombuffer(buffer, np.float32)
-    return np.frombuffer(memoryview(buffer).cast("B"), np.float32)
+        return np.frombuffer(buffer, dtype)
+    return np.frombuffer(memoryview(buffer).cast("B"), dtype)
 
 
 @gl_call(kind="read", immediate=True)
@@ -76,7 +81,7 @@ def glFeedbackBuffer(st, size, type, buffer=None):
     f = _fb(st)
     if buffer is None:
         buffer = np.zeros(size, np.float32)
-    view = _as_float32_view(buffer, size)
+    view = buffer_view(buffer, np.float32, "f", "glFeedbackBuffer")
     f.buffer, f.owner, f.size, f.type = view, buffer, int(size), type
     return buffer
 
@@ -84,7 +89,7 @@ def glFeedbackBuffer(st, size, type, buffer=None):
 @gl_call(kind="read", immediate=True)
 def glRenderMode(st, mode):
     check_enum(mode, (E.GL_RENDER, E.GL_FEEDBACK, E.GL_SELECT))
-    from . import select   # here: select registers its queries once queries.py is loaded
+    from . import select   # here: select imports this module
     f = _fb(st)
     if mode == E.GL_FEEDBACK and f.buffer is None:
         raise Fail(E.GL_INVALID_OPERATION)

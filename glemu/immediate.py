@@ -116,7 +116,7 @@ def glEnd(st):
         # Which triangle edges are polygon edges, for glPolygonMode (glemu/polygon.py).
         from .polygon import edge_masks
         edges = edge_masks(mode, n, idx, None if all(flags) else flags)
-    runs = getattr(st, "material_runs", None)
+    runs = st.material_runs
     st.material_runs = None
     quads = [(0, len(idx), 0, n, False)] if mode == E.GL_QUADS else None
     if runs is None:

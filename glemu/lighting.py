@@ -237,7 +237,7 @@ def _set_material(st, face, pname, params, integer=False):
     check_enum(pname, _MATERIAL_PNAMES)
     lm = st.lighting
     if st.begin_mode is not None:
-        runs = getattr(st, "material_runs", None)
+        runs = st.material_runs
         if runs is None:
             # The primitive's vertices so far keep the material current until now.
             runs = st.material_runs = [(0, _snapshot(lm))]

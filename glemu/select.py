@@ -32,14 +32,13 @@ floats divided by 2^32 - 1, names as a list), and raises GLError(GL_STACK_OVERFL
 overflow. With set_raise_errors(False) it returns C's result: the number of hit records,
 or -1 on overflow.
 """
-import ctypes
-
 import numpy as np
 
 from core import feedback as F
 
 from . import enums as E
 from ._call import Fail, gl_call
+from .feedback import buffer_view
 
 MAX_NAME_STACK_DEPTH = 64        # as Mesa
 _Z_SCALE = float(2 ** 32 - 1)
@@ -66,16 +65,6 @@ def select_state(st):
     return s
 
 
-def _as_uint32_view(buffer):
-    if isinstance(buffer, np.ndarray):
-        if buffer.dtype.itemsize != 4 or buffer.dtype.kind not in "ui" or not buffer.flags.c_contiguous:
-            raise TypeError("glSelectBuffer needs a contiguous uint32 array")
-        return buffer.reshape(-1).view(np.uint32)
-    if isinstance(buffer, ctypes.Array):
-        return np.frombuffer(buffer, np.uint32)
-    return np.frombuffer(memoryview(buffer).cast("B"), np.uint32)
-
-
 @gl_call(kind="read", immediate=True)
 def glSelectBuffer(st, size, buffer=None):
     if size < 0:
@@ -85,7 +74,7 @@ def glSelectBuffer(st, size, buffer=None):
     s = select_state(st)
     if buffer is None:
         buffer = np.zeros(int(size), np.uint32)
-    view = _as_uint32_view(buffer)
+    view = buffer_view(buffer, np.uint32, "ui", "glSelectBuffer")
     s.buffer, s.owner, s.size = view, buffer, min(int(size), len(view))
     s.count = 0
     s.hit, s.zmin, s.zmax = False, 1.0, 0.0
