@@ -16,9 +16,9 @@ import numpy as np
 import pytest
 from PIL import Image
 
-import glemu
 from glemu import glut
 import samplehelp
+from samplehelp import read_stencil, run_headless
 from oracle import requires_mesa, run_glemu, run_mesa
 
 SAMPLE = pathlib.Path(__file__).resolve().parents[2] / "samples" / "dinoshade.py"
@@ -38,17 +38,8 @@ SIDE_LIGHT = ["mouse:left:down:75:75", "motion:75:115", "mouse:left:up:75:115",
 
 def run_sample(monkeypatch, keys=(), write_png=False):
     """Run the sample headless at SIZE x SIZE; return (rgb rows bottom-up, stencil, run)."""
-    monkeypatch.setattr("sys.argv", [str(SAMPLE), "-geometry", f"{SIZE}x{SIZE}"])
-    settings = {"keys": list(keys)}
-    if not write_png:
-        settings["output"] = None
-    glut.configure_headless(**settings)
-    runpy.run_path(str(SAMPLE), run_name="__main__")
-    run = glut.last_run()
-    rgb = run.images[1][::-1, :, :3].astype(np.int16)
-    stencil = np.asarray(glemu.glReadPixels(0, 0, SIZE, SIZE, glemu.GL_STENCIL_INDEX,
-                                            glemu.GL_UNSIGNED_BYTE)).astype(np.int16)
-    return rgb, stencil, run
+    run = run_headless(monkeypatch, SAMPLE, ("-geometry", f"{SIZE}x{SIZE}"), keys, write_png=write_png)
+    return run.images[1][::-1, :, :3].astype(np.int16), read_stencil(SIZE, SIZE), run
 
 
 def runs(monkeypatch, *key_lists):

@@ -7,7 +7,6 @@ bottom-up rows), stencil with glReadPixels after glutMainLoop returns (windows s
 Menu values: 1 blended halo, 2 show halo, 7 shadows, 8 reflection, 9 object,
 10 reflection stenciling, 11 shadow stenciling (the C enum's order)."""
 import pathlib
-import runpy
 
 import numpy as np
 import pytest
@@ -17,7 +16,7 @@ import glemu
 from glemu import glut
 import samplehelp
 from oracle import run_glemu, run_mesa
-from samplehelp import requires_mesa
+from samplehelp import read_stencil, requires_mesa, run_headless
 
 SAMPLE = pathlib.Path(__file__).resolve().parents[2] / "samples" / "halomagic.py"
 SIZE = 150
@@ -37,19 +36,8 @@ SIDE_LIGHT = ["mouse:left:down:75:75", "motion:75:115", "mouse:left:up:75:115",
 def run_sample(monkeypatch, tmp_path, keys=(), frames=None, write_png=False):
     """Run the sample headless at SIZE x SIZE; return (rgb rows bottom-up, stencil, run).
     write_png: keep the default output (out/halomagic.png in the test's directory)."""
-    monkeypatch.setattr("sys.argv", [str(SAMPLE), "-geometry", f"{SIZE}x{SIZE}"])
-    settings = {"keys": list(keys)}
-    if not write_png:
-        settings["output"] = None
-    if frames:
-        settings["frames"] = frames
-    glut.configure_headless(**settings)
-    runpy.run_path(str(SAMPLE), run_name="__main__")
-    run = glut.last_run()
-    rgb = run.images[1][::-1, :, :3].astype(np.int16)
-    stencil = np.asarray(glemu.glReadPixels(0, 0, SIZE, SIZE, glemu.GL_STENCIL_INDEX,
-                                            glemu.GL_UNSIGNED_BYTE)).astype(np.int16)
-    return rgb, stencil, run
+    run = run_headless(monkeypatch, SAMPLE, ("-geometry", f"{SIZE}x{SIZE}"), keys, frames, write_png)
+    return run.images[1][::-1, :, :3].astype(np.int16), read_stencil(SIZE, SIZE), run
 
 
 def changed(a, b):
