@@ -164,8 +164,13 @@ def to_window(v, fst):
     xn = v[0] * inv_w
     yn = v[1] * inv_w
     zn = v[2] * inv_w
-    xw = fst[S.F_VP_X] + fst[S.F_VP_W] * 0.5 * (1.0 + xn)
-    yw = fst[S.F_VP_Y] + fst[S.F_VP_H] * 0.5 * (1.0 + fst[S.F_Y_SIGN] * yn)
+    # Scale and translate, as gallium applies its viewport: (VP_W/2) xn + (VP_X + VP_W/2).
+    # With VP = (-1, 2) the map is the identity bit for bit, so a façade can hand over
+    # window positions that are already final (D3D's pre-transformed vertices).
+    hw = fst[S.F_VP_W] * 0.5
+    hh = fst[S.F_VP_H] * 0.5
+    xw = hw * xn + (fst[S.F_VP_X] + hw)
+    yw = (hh * fst[S.F_Y_SIGN]) * yn + (fst[S.F_VP_Y] + hh)
     z01 = zn * fst[S.F_Z_SCALE] + fst[S.F_Z_BIAS]
     zw = fst[S.F_DEPTH_NEAR] + (fst[S.F_DEPTH_FAR] - fst[S.F_DEPTH_NEAR]) * z01
     return xw, yw, zw, inv_w

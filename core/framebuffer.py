@@ -37,6 +37,25 @@ class Framebuffer:
         self.accum_bits = int(accum_bits)
         self.accum = np.zeros((self.height, self.width, 4), np.float32) if accum_bits else None
 
+    @classmethod
+    def over(cls, color, depth_stencil, ds_format, *, alpha_bits=8):
+        """A framebuffer over planes someone else owns (D3D surfaces): one colour plane
+        (h, w, 4) uint8 and a depth/stencil plane (h, w) of ds_format's dtype, or None."""
+        fb = cls.__new__(cls)
+        fb.height, fb.width = color.shape[:2]
+        fb.alpha_bits = int(alpha_bits)
+        fb.colors = [color]
+        if depth_stencil is None or not (ds_format.depth_bits or ds_format.stencil_bits):
+            ds_format = _formats.NONE
+            depth_stencil = np.zeros((1, 1), np.uint8)
+        elif depth_stencil.shape != color.shape[:2] or depth_stencil.dtype != ds_format.dtype:
+            raise ValueError("depth/stencil plane does not match the colour plane")
+        fb.ds_format = ds_format
+        fb.depth_stencil = depth_stencil
+        fb.accum_bits = 0
+        fb.accum = None
+        return fb
+
     @property
     def depth_bits(self):
         return self.ds_format.depth_bits

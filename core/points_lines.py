@@ -194,6 +194,7 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
     planes = np.zeros((1, 3 * (2 + k)))
     tex_out = np.zeros(4)
     tex_tmp = np.zeros(4)
+    rhw_col = ist[S.I_RHW_COL] if ist[S.I_RHW_COL] < k else -1
     stipple = ist[S.I_LINE_STIPPLE] != 0
     sfactor = max(np.int64(1), ist[S.I_LINE_STIPPLE_FACTOR])
     spattern = ist[S.I_LINE_STIPPLE_PATTERN]
@@ -224,6 +225,9 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
             pb[c] = va[c] + t1 * (vb[c] - va[c])
         xa, ya, za, wa = to_window(pa, fst)
         xb, yb, zb, wb = to_window(pb, fst)
+        if rhw_col >= 0:
+            wa = pa[4 + rhw_col]
+            wb = pb[4 + rhw_col]
         if not (xa == xa and ya == ya and xb == xb and yb == yb and za == za and zb == zb):
             continue
         ua, va_, ub, vb_ = xa - cen, ya - cen, xb - cen, yb - cen

@@ -51,10 +51,15 @@ I_POLY_STIPPLE = next(_i)
 I_POLY_STIPPLE_ROWS = next(_i)
 for _ in range(31):
     next(_i)
+# Perspective weight: -1 takes 1/w of the clip position; a column number c takes the
+# weight from attribute column c instead (D3D's rhw of pre-transformed vertices, whose
+# positions arrive with w = 1).
+I_RHW_COL = next(_i)
 N_ISTATE = next(_i)
 
 _f = iter(range(1000))
-# Viewport: x_win = VP_X + VP_W * (1 + x_ndc) / 2; y_win = VP_Y + VP_H * (1 + Y_SIGN * y_ndc) / 2.
+# Viewport: x_win = VP_X + VP_W * (1 + x_ndc) / 2; y_win = VP_Y + VP_H * (1 + Y_SIGN * y_ndc) / 2
+# (computed as scale * ndc + translate, clip.to_window).
 F_VP_X, F_VP_Y, F_VP_W, F_VP_H, F_Y_SIGN = (next(_f) for _ in range(5))
 # Depth: z01 = z_ndc * Z_SCALE + Z_BIAS (GL 0.5/0.5, D3D 1/0); z_win = NEAR + (FAR - NEAR) * z01.
 F_Z_SCALE, F_Z_BIAS, F_DEPTH_NEAR, F_DEPTH_FAR = (next(_f) for _ in range(4))
@@ -98,6 +103,7 @@ class PipelineState:
         i[I_FRONT_POSITIVE] = 1
         i[I_SUBPIXEL_BITS] = 8
         i[I_LOGIC_OP] = codes.LOGIC_OFF
+        i[I_RHW_COL] = -1
         i[I_LINE_STIPPLE_FACTOR] = 1
         i[I_LINE_STIPPLE_PATTERN] = 0xFFFF
         i[I_POLY_STIPPLE_ROWS:I_POLY_STIPPLE_ROWS + 32] = 0xFFFFFFFF

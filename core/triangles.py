@@ -89,6 +89,7 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
     flat_attr = np.empty(k)
     src = np.empty(k, np.int64)
     two_sided = ist[S.I_TWO_SIDED_COLOR] != 0 and k >= 8
+    rhw_col = ist[S.I_RHW_COL] if ist[S.I_RHW_COL] < k else -1
 
     for t in range(m):
         c_and = ALL_PLANES
@@ -119,7 +120,7 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
             win[v, 0] = xw
             win[v, 1] = yw
             win[v, 2] = zw
-            win[v, 3] = iw
+            win[v, 3] = iw if rhw_col < 0 else poly[v, 4 + rhw_col]
             fx[v] = snap(xw, one)
             fy[v] = snap(yw, one)
             xmin = min(xmin, xw)

@@ -1,1 +1,16 @@
-"""DirectX 6 (DirectDraw 4 + Direct3D 3) façade: not written yet."""
+"""DirectX 6 (DirectDraw 4 + Direct3D 3) on core, for ports of the C++ of the time.
+
+    from d3demu import *
+    hr, lpDD = DirectDrawCreate(None, None)
+    hr, lpDD4 = lpDD.QueryInterface(IID_IDirectDraw4)
+
+Methods keep their C++ names and return their HRESULT; a C out-pointer becomes a second
+return value (`hr, lpZ = lpDD4.CreateSurface(ddsd, None)`); in/out structures are ctypes
+structures with the C layout, filled in place. Nothing raises for API misuse.
+"""
+from .constants import *  # noqa: F401,F403
+from .guids import *  # noqa: F401,F403
+from .hresults import *  # noqa: F401,F403
+from .structs import *  # noqa: F401,F403
+from .ddraw import DirectDrawCreate  # noqa: F401
+from .present import configure_headless  # noqa: F401
