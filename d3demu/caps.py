@@ -9,10 +9,10 @@ from . import constants as K
 from . import guids as G
 from .structs import D3DDEVICEDESC, D3DPRIMCAPS
 
-# (guid, description, name, has a hardware description)
+# (guid, description, name, has a hardware description), in Wine's order.
 DEVICES = (
-    (G.IID_IDirect3DHALDevice, "d3demu HAL-like device on core", "d3demu HAL", True),
-    (G.IID_IDirect3DRGBDevice, "d3demu RGB software device on core", "d3demu RGB", False),
+    (G.IID_IDirect3DRGBDevice, "RGB Direct3D emulation (d3demu, on core)", "Direct3D HEL", False),
+    (G.IID_IDirect3DHALDevice, "d3demu HAL-like device on core", "Direct3D HAL", True),
 )
 
 ALL_CMP = (K.D3DPCMPCAPS_NEVER | K.D3DPCMPCAPS_LESS | K.D3DPCMPCAPS_EQUAL | K.D3DPCMPCAPS_LESSEQUAL
@@ -80,7 +80,7 @@ def fill_device_desc(desc, hardware):
     _prim_caps(desc.dpcLineCaps)
     _prim_caps(desc.dpcTriCaps)
     desc.dwDeviceRenderBitDepth = K.DDBD_16 | K.DDBD_32
-    desc.dwDeviceZBufferBitDepth = K.DDBD_16 | K.DDBD_32
+    desc.dwDeviceZBufferBitDepth = K.DDBD_16 | K.DDBD_24 | K.DDBD_32
     desc.dwMaxBufferSize = 0
     desc.dwMaxVertexCount = 65535
     desc.dwMinTextureWidth = desc.dwMinTextureHeight = 1

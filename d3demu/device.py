@@ -13,6 +13,7 @@ import ctypes
 import numpy as np
 
 from core import pipeline
+from core import state as S
 from core.framebuffer import Framebuffer
 from core.state import PipelineState
 
@@ -26,6 +27,10 @@ from .com import Unknown
 from .structs import D3DMATRIX
 from .vertices import PRIMITIVE_TYPES, as_bytes, decode, decode_strided, layout
 
+# The vertex fog light states are the table fog render states under other names (Wine).
+_SHARED_FOG_STATES = {K.D3DLIGHTSTATE_FOGSTART: K.D3DRENDERSTATE_FOGTABLESTART,
+                      K.D3DLIGHTSTATE_FOGEND: K.D3DRENDERSTATE_FOGTABLEEND,
+                      K.D3DLIGHTSTATE_FOGDENSITY: K.D3DRENDERSTATE_FOGTABLEDENSITY}
 TRANSFORM_STATES = (K.D3DTRANSFORMSTATE_WORLD, K.D3DTRANSFORMSTATE_VIEW, K.D3DTRANSFORMSTATE_PROJECTION)
 MAX_VERTICES = 1 << 24
 
@@ -51,8 +56,7 @@ class Device3(Unknown):
         self.rs = R.RenderStates(target.z_buffer() is not None)
         self.light_states = {K.D3DLIGHTSTATE_MATERIAL: 0, K.D3DLIGHTSTATE_AMBIENT: 0,
                              K.D3DLIGHTSTATE_COLORMODEL: K.D3DCOLOR_RGB, K.D3DLIGHTSTATE_FOGMODE: K.D3DFOG_NONE,
-                             K.D3DLIGHTSTATE_FOGSTART: 0, K.D3DLIGHTSTATE_FOGEND: 0x3F800000,
-                             K.D3DLIGHTSTATE_FOGDENSITY: 0x3F800000, K.D3DLIGHTSTATE_COLORVERTEX: 1}
+                             K.D3DLIGHTSTATE_COLORVERTEX: 1}
         self.transforms = {t: np.eye(4) for t in TRANSFORM_STATES}
         self.viewports = []
         self.viewport = None
@@ -94,21 +98,53 @@ class Device3(Unknown):
     def SetRenderState(self, state, value):
         if not 0 <= state < R.MAX_RENDER_STATE:
             return E.DDERR_INVALIDPARAMS
+        if state in R.NOT_IMPLEMENTED:
+            return E.E_NOTIMPL
+        if state == K.D3DRENDERSTATE_TEXTUREHANDLE:
+            return self._set_texture_handle(value)
         self.rs.set(state, value)
         return E.D3D_OK
 
     def GetRenderState(self, state):
+        # Measured under Wine: a state of 256 or more reads as 0 with D3D_OK, though
+        # setting it fails.
         if not 0 <= state < R.MAX_RENDER_STATE:
-            return E.DDERR_INVALIDPARAMS, None
+            return E.D3D_OK, 0
+        if state in R.NOT_IMPLEMENTED:
+            return E.E_NOTIMPL, None
         return E.D3D_OK, self.rs.get(state)
 
+    def _set_texture_handle(self, handle):
+        """The DX5 way of binding a texture: a handle from IDirect3DTexture2::GetHandle."""
+        if handle == 0:
+            self.textures[0] = None
+        else:
+            tex = self.direct3d.texture_by_handle(handle)
+            if tex is None:
+                return E.DDERR_INVALIDPARAMS
+            self.textures[0] = tex
+        self.rs.set(K.D3DRENDERSTATE_TEXTUREHANDLE, handle)
+        return E.D3D_OK
+
     def SetLightState(self, state, value):
+        value = int(value) & 0xFFFFFFFF
+        if state in _SHARED_FOG_STATES:
+            self.rs.set(_SHARED_FOG_STATES[state], value)
+            return E.D3D_OK
         if state not in self.light_states:
             return E.DDERR_INVALIDPARAMS
-        self.light_states[state] = int(value) & 0xFFFFFFFF
+        if state == K.D3DLIGHTSTATE_MATERIAL and value and not self.direct3d.is_material_handle(value):
+            return E.DDERR_INVALIDPARAMS
+        if state == K.D3DLIGHTSTATE_COLORMODEL:
+            if value not in (K.D3DCOLOR_RGB, K.D3DCOLOR_MONO):
+                return E.DDERR_INVALIDPARAMS
+            return E.D3D_OK     # Wine keeps nothing: the model is always RGB
+        self.light_states[state] = value
         return E.D3D_OK
 
     def GetLightState(self, state):
+        if state in _SHARED_FOG_STATES:
+            return E.D3D_OK, self.rs.get(_SHARED_FOG_STATES[state])
         if state not in self.light_states:
             return E.DDERR_INVALIDPARAMS, None
         return E.D3D_OK, self.light_states[state]
@@ -282,8 +318,9 @@ class Device3(Unknown):
         R.apply(self.rs, ps, fb.stencil_bits)
         vp = self.viewport.data
         D.viewport_state(ps, vp, fb.width, fb.height, verts.transformed)
+        dropped = None
         if verts.transformed:
-            clip, rhw = D.transformed_positions(verts)
+            clip, rhw, dropped = D.transformed_positions(verts, ps.i[S.I_DEPTH_TEST] != 0 and fb.depth_bits > 0)
             diffuse, specular = verts.diffuse, verts.specular
         else:
             rhw = None
@@ -298,7 +335,7 @@ class Device3(Unknown):
         attrs = D.attributes(colors, tex, rhw, ps)
         fill = {K.D3DFILL_POINT: "point", K.D3DFILL_WIREFRAME: "wireframe"}.get(
             self.rs[K.D3DRENDERSTATE_FILLMODE], "solid")
-        D.draw(fb, ps, ptype, np.ascontiguousarray(clip), attrs, idx, fill)
+        D.draw(fb, ps, ptype, np.ascontiguousarray(clip), attrs, idx, fill, dropped)
         return E.D3D_OK
 
     def _light(self, verts, world, view, flags):

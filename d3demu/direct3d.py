@@ -17,21 +17,31 @@ class Direct3D3(Unknown):
     def __init__(self, ddraw):
         super().__init__()
         self.ddraw = ddraw
-        self._materials = {}    # handle -> Material3
+        self._handles = {}      # handle -> Material3 or Texture2
         self._next_handle = 1
 
     def interfaces(self):
         return {G.IID_IUnknown: lambda: self, G.IID_IDirect3D3: lambda: self}
 
-    def register_material(self, material):
+    def register_handle(self, obj):
+        """A new handle for a material or texture (GetHandle)."""
         handle = self._next_handle
         self._next_handle += 1
-        self._materials[handle] = material
+        self._handles[handle] = obj
         return handle
 
     def material_by_handle(self, handle):
-        m = self._materials.get(handle)
-        return m.material if m is not None else None
+        """The D3DMATERIAL behind a handle, or None."""
+        m = self._handles.get(handle)
+        return m.material if isinstance(m, Material3) else None
+
+    def is_material_handle(self, handle):
+        return isinstance(self._handles.get(handle), Material3)
+
+    def texture_by_handle(self, handle):
+        from .texture import Texture2
+        t = self._handles.get(handle)
+        return t if isinstance(t, Texture2) else None
 
     def EnumDevices(self, callback, context=None):
         """callback(guid, description, name, hal_desc, hel_desc, context) per device;
@@ -69,8 +79,10 @@ class Direct3D3(Unknown):
         from .surface import Surface
         if not isinstance(surface, Surface):
             return E.DDERR_INVALIDPARAMS, None
-        if not surface.caps & K.DDSCAPS_3DDEVICE or surface.rgb is None:
+        if not surface.caps & K.DDSCAPS_3DDEVICE or surface.caps & K.DDSCAPS_ZBUFFER or surface.rgb is None:
             return E.DDERR_INVALIDCAPS, None
+        if guid == G.IID_IDirect3DHALDevice and not surface.caps & K.DDSCAPS_VIDEOMEMORY:
+            return E.D3DERR_SURFACENOTINVIDMEM, None
         return E.D3D_OK, Device3(self, guid, surface)
 
     def CreateViewport(self, outer=None):

@@ -57,16 +57,23 @@ def clip_positions(verts, world, view, proj, vp):
     return v @ (world @ view @ proj @ clip_volume_matrix(vp))
 
 
-def transformed_positions(verts):
+def transformed_positions(verts, depth_test):
     """Pre-transformed vertices as positions with w = 1 and their perspective weights.
-    An rhw that is not a positive finite number weighs 1 (no perspective)."""
+
+    As wined3d: sz outside 0..1 is clipped while the depth test is on; with it off, z is
+    0 and nothing is clipped in z. rhw = 0 weighs as 1. A negative rhw puts the vertex
+    behind the eye, where Wine's clipping removes what touches it; here the primitives
+    using such a vertex are dropped whole (`behind`, a boolean per vertex)."""
     p = verts.position
     clip = np.empty((len(p), 4))
     clip[:, :3] = p[:, :3]
+    if not depth_test:
+        clip[:, 2] = 0.0
     clip[:, 3] = 1.0
     rhw = p[:, 3]
+    behind = rhw < 0
     rhw = np.where(np.isfinite(rhw) & (rhw > 0), rhw, 1.0)
-    return clip, rhw
+    return clip, rhw, behind
 
 
 def attributes(colors, tex, rhw, ps):
@@ -91,11 +98,15 @@ def attributes(colors, tex, rhw, ps):
     return np.ascontiguousarray(np.concatenate(cols, axis=1))
 
 
-def draw(fb, ps, ptype, clip, attrs, idx, fill_mode):
+def draw(fb, ps, ptype, clip, attrs, idx, fill_mode, dropped=None):
     """Assemble the primitives of ptype over vertex indices idx and hand them to core.
-    FILLMODE WIREFRAME/POINT draw the triangles' edges or vertices (after culling)."""
+    FILLMODE WIREFRAME/POINT draw the triangles' edges or vertices (after culling).
+    dropped: optional boolean per vertex; primitives using such a vertex are not drawn."""
     color = fb.colors[0]
     kind, prims, prov = assemble(ptype, idx.astype(np.int64))
+    if dropped is not None and dropped.any():
+        keep = ~dropped[prims].reshape(len(prims), -1).any(axis=1)
+        prims, prov = prims[keep], prov[keep]
     if kind == "triangles" and fill_mode != "solid" and len(prims):
         prims, prov = _cull(prims, prov, clip, ps)
         if fill_mode == "wireframe":

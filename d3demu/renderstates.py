@@ -10,6 +10,8 @@ from core import state as S
 from . import constants as K
 
 MAX_RENDER_STATE = 256   # Device3 refuses 256 and above (Wine: DDERR_INVALIDPARAMS)
+# States Wine answers with E_NOTIMPL, both ways: the border colour and the stipple pattern.
+NOT_IMPLEMENTED = frozenset([K.D3DRENDERSTATE_BORDERCOLOR] + [K.D3DRENDERSTATE_STIPPLEPATTERN00 + n for n in range(32)])
 
 CMP = {K.D3DCMP_NEVER: C.NEVER, K.D3DCMP_LESS: C.LESS, K.D3DCMP_EQUAL: C.EQUAL,
        K.D3DCMP_LESSEQUAL: C.LEQUAL, K.D3DCMP_GREATER: C.GREATER, K.D3DCMP_NOTEQUAL: C.NOTEQUAL,
@@ -64,7 +66,7 @@ def defaults(z_attached):
         K.D3DRENDERSTATE_TEXTUREHANDLE: 0,
         K.D3DRENDERSTATE_ANTIALIAS: K.D3DANTIALIAS_NONE,
         K.D3DRENDERSTATE_TEXTUREADDRESS: K.D3DTADDRESS_WRAP,
-        K.D3DRENDERSTATE_TEXTUREPERSPECTIVE: 1,
+        K.D3DRENDERSTATE_TEXTUREPERSPECTIVE: 0,  # read back as 0 under Wine; always perspective
         K.D3DRENDERSTATE_WRAPU: 0, K.D3DRENDERSTATE_WRAPV: 0,
         K.D3DRENDERSTATE_ZENABLE: K.D3DZB_TRUE if z_attached else K.D3DZB_FALSE,
         K.D3DRENDERSTATE_FILLMODE: K.D3DFILL_SOLID,
@@ -88,7 +90,7 @@ def defaults(z_attached):
         K.D3DRENDERSTATE_DITHERENABLE: 0,
         K.D3DRENDERSTATE_ALPHABLENDENABLE: 0,
         K.D3DRENDERSTATE_FOGENABLE: 0,
-        K.D3DRENDERSTATE_SPECULARENABLE: 1,
+        K.D3DRENDERSTATE_SPECULARENABLE: 0,      # TRUE only on a Device2 (Wine)
         K.D3DRENDERSTATE_ZVISIBLE: 0,
         K.D3DRENDERSTATE_STIPPLEDALPHA: 0,
         K.D3DRENDERSTATE_FOGCOLOR: 0,
@@ -179,12 +181,11 @@ def apply(rs, ps, stencil_bits):
     i[S.I_CULL] = CULL[rs[K.D3DRENDERSTATE_CULLMODE]]
     i[S.I_FRONT_POSITIVE] = 1
     i[S.I_FLAT] = SHADE[rs[K.D3DRENDERSTATE_SHADEMODE]]
+    # ZBIAS as Wine's GL backend applies it: polygon offset with factor = units = -ZBIAS,
+    # on filled polygons only. With core's r of two depth units (Mesa's), a flat polygon
+    # moves by -2 ZBIAS units of the Z buffer: measured under Wine on llvmpipe
+    # (tests/d3d/wine, scene zbias_offsets).
     zbias = rs[K.D3DRENDERSTATE_ZBIAS]
-    i[S.I_OFFSET_FILL] = i[S.I_OFFSET_LINE] = i[S.I_OFFSET_POINT] = zbias != 0
-    f[S.F_OFFSET_FACTOR], f[S.F_OFFSET_UNITS] = zbias_offset(zbias)
-
-
-def zbias_offset(zbias):
-    """ZBIAS as polygon offset (factor, units): -ZBIAS units of core's r (two depth units,
-    Mesa's r) each, no slope factor. TODO: check against Wine."""
-    return 0.0, -float(zbias)
+    i[S.I_OFFSET_FILL] = zbias != 0
+    i[S.I_OFFSET_LINE] = i[S.I_OFFSET_POINT] = 0
+    f[S.F_OFFSET_FACTOR] = f[S.F_OFFSET_UNITS] = -float(zbias)

@@ -213,7 +213,7 @@ class Surface(Unknown):
         start = rect[1] * pitch + rect[0] * self.bytes_per_pixel()
         self.locked = (rect, words, bool(flags & K.DDLOCK_READONLY))
         self._describe(ddsd)
-        ddsd.dwFlags |= K.DDSD_LPSURFACE
+        # Wine's description of a lock does not set DDSD_LPSURFACE; lpSurface is there all the same.
         ddsd.lpSurface = flat[start:]
         return E.DD_OK
 

@@ -44,7 +44,7 @@ class Texture2(Unknown):
         if device is None:
             return E.DDERR_INVALIDPARAMS, None
         if self.handle is None:
-            self.handle = id(self) & 0x7FFFFFFF
+            self.handle = device.direct3d.register_handle(self)
         return E.D3D_OK, self.handle
 
     def Load(self, source):

@@ -103,10 +103,11 @@ class Viewport3(Unknown):
         if not count or rects is None:
             return E.D3D_OK
         fb, zs = self.device.framebuffer()
-        if flags & K.D3DCLEAR_ZBUFFER and zs is None:
+        # Without a Z surface, clearing Z or stencil fails (DX6's code; Wine's wined3d
+        # leaks its own INVALIDCALL there). A Z surface without stencil bits takes a
+        # stencil clear and ignores it, as Wine does.
+        if flags & (K.D3DCLEAR_ZBUFFER | K.D3DCLEAR_STENCIL) and zs is None:
             return E.D3DERR_ZBUFFER_NOTPRESENT
-        if flags & K.D3DCLEAR_STENCIL and (zs is None or not zs.z.stencil_bits):
-            return E.D3DERR_STENCILBUFFER_NOTPRESENT
         if isinstance(rects, D3DRECT):
             rects = [rects]
         if count > len(rects):
@@ -162,7 +163,7 @@ class Material3(Unknown):
         if device is None:
             return E.DDERR_INVALIDPARAMS, None
         if self.handle is None:
-            self.handle = self.direct3d.register_material(self)
+            self.handle = self.direct3d.register_handle(self)
         return E.D3D_OK, self.handle
 
 
