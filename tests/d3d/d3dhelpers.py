@@ -116,13 +116,15 @@ class Setup:
         return read_z_words(self.z) & 0xFFFFFF
 
     def color(self):
-        """The target as 0x00RRGGBB words (h, w), read through Lock."""
+        """The target's words (h, w), read through Lock: 0x00RRGGBB for a 32-bit target,
+        the 16-bit words of a 16-bit one."""
         ddsd = DDSURFACEDESC2()
         ddsd.dwSize = sizeof(ddsd)
         assert self.target.Lock(None, ddsd, DDLOCK_WAIT | DDLOCK_READONLY, None) == DD_OK
-        words = locked_words(ddsd, np.uint32)
+        bits = ddsd.ddpfPixelFormat.dwRGBBitCount
+        words = locked_words(ddsd, np.uint32 if bits == 32 else np.uint16)
         assert self.target.Unlock(None) == DD_OK
-        return words & 0xFFFFFF
+        return words & 0xFFFFFF if bits == 32 else words
 
 
 def tl_vertices(points, color=0xFFFFFFFF):

@@ -1,0 +1,34 @@
+"""The one rule between layers (DESIGN.md), checked by import-linter's contracts in pyproject.toml."""
+import pathlib
+import shutil
+import subprocess
+import sys
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def _lint_imports():
+    exe = shutil.which("lint-imports") or str(pathlib.Path(sys.executable).with_name("lint-imports"))
+    return subprocess.run([exe, "--config", str(ROOT / "pyproject.toml")], cwd=ROOT,
+                          capture_output=True, text=True, timeout=300)
+
+
+def test_contracts_are_kept():
+    run = _lint_imports()
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "2 kept, 0 broken" in run.stdout
+
+
+def test_a_forbidden_import_breaks_the_contract(tmp_path):
+    """The contract can fail: a copy of the tree where core imports glemu breaks it."""
+    for pkg in ("core", "glemu", "d3demu"):
+        shutil.copytree(ROOT / pkg, tmp_path / pkg, ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copy(ROOT / "pyproject.toml", tmp_path / "pyproject.toml")
+    with open(tmp_path / "core" / "codes.py", "a") as f:
+        f.write("\nimport glemu.enums  # noqa\n")
+    exe = shutil.which("lint-imports") or str(pathlib.Path(sys.executable).with_name("lint-imports"))
+    run = subprocess.run([exe, "--config", str(tmp_path / "pyproject.toml")], cwd=tmp_path,
+                         capture_output=True, text=True, timeout=300,
+                         env={"PYTHONPATH": str(tmp_path), "PATH": "/usr/bin:/bin"})
+    assert run.returncode != 0
+    assert "BROKEN" in run.stdout
