@@ -70,10 +70,11 @@ def draw_points(clip, attrs, idx, ist, fst, color, ds, tex, tex_levels):
     planes = np.zeros((1, 3 * (2 + k)))
     tex_out = np.zeros(4)
     tex_tmp = np.zeros(4)
+    pgx, pgy = (1.0, 1.0) if ist[S.I_POINT_CLIP_XY] != 0 else guard_band(fst)
     for p in range(idx.shape[0]):
         v = clip[idx[p]]
         # A point outside the view volume or a user clip plane is discarded whole.
-        if outcode_user(v, 1.0, 1.0, zmin, up) != 0:
+        if outcode_user(v, pgx, pgy, zmin, up) != 0:
             continue
         xw, yw, zw, iw = to_window(v, fst)
         # Snapped to the subpixel grid like triangle vertices, so 24.99999 counts as 25.

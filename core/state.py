@@ -55,6 +55,9 @@ for _ in range(31):
 # weight from attribute column c instead (D3D's rhw of pre-transformed vertices, whose
 # positions arrive with w = 1).
 I_RHW_COL = next(_i)
+# Points outside the view volume's x/y are discarded (GL, 1); 0 leaves x/y to the raster
+# rectangle (D3D's pre-transformed points, whose clip space is the screen itself).
+I_POINT_CLIP_XY = next(_i)
 N_ISTATE = next(_i)
 
 _f = iter(range(1000))
@@ -104,6 +107,7 @@ class PipelineState:
         i[I_SUBPIXEL_BITS] = 8
         i[I_LOGIC_OP] = codes.LOGIC_OFF
         i[I_RHW_COL] = -1
+        i[I_POINT_CLIP_XY] = 1
         i[I_LINE_STIPPLE_FACTOR] = 1
         i[I_LINE_STIPPLE_PATTERN] = 0xFFFF
         i[I_POLY_STIPPLE_ROWS:I_POLY_STIPPLE_ROWS + 32] = 0xFFFFFFFF
