@@ -136,6 +136,23 @@ class Surface(Unknown):
     def Restore(self):
         return E.DD_OK
 
+    def SetClipper(self, clipper):
+        """A windowed program's clipper for the primary; there is no window to clip to.
+        The surface holds a reference to it (None detaches)."""
+        if clipper is not None:
+            clipper.AddRef()
+        if getattr(self, "clipper", None) is not None:
+            self.clipper.Release()
+        self.clipper = clipper
+        return E.DD_OK
+
+    def GetClipper(self):
+        clipper = getattr(self, "clipper", None)
+        if clipper is None:
+            return E.DDERR_NOCLIPPERATTACHED, None
+        clipper.AddRef()
+        return E.DD_OK, clipper
+
     # -- attachment -----------------------------------------------------------------------
     def AddAttachedSurface(self, other):
         if not isinstance(other, Surface) or other is self:

@@ -84,7 +84,7 @@ def bind_texture(device, ps, verts):
         return None
     plane = tex.surface.plane
     h, w = plane.shape[:2]
-    ps.tex = np.ascontiguousarray(plane.reshape(-1, 4), np.float32) / np.float32(255.0)
+    ps.tex = (plane.reshape(-1).astype(np.float32) / np.float32(255.0)).astype(np.float32)
     ps.tex_levels = np.array([[0, w, h, 0, 0]], np.int64)
     i = ps.i
     i[S.I_TEXTURE] = 1
