@@ -24,6 +24,8 @@ from . import hresults as E
 from . import lighting
 from . import renderstates as R
 from .com import Unknown
+from .fog import fog_coordinates
+from .texture import bind_texture, stage_default
 from .structs import D3DMATRIX
 from .vertices import PRIMITIVE_TYPES, as_bytes, decode, decode_strided, layout
 
@@ -188,7 +190,6 @@ class Device3(Unknown):
     def GetTextureStageState(self, stage, state):
         if not 0 <= stage < 8:
             return E.DDERR_INVALIDPARAMS, None
-        from .texture import stage_default
         return E.D3D_OK, self.stage_states[stage].get(state, stage_default(stage, state))
 
     # -- viewports ------------------------------------------------------------------------
@@ -318,7 +319,7 @@ class Device3(Unknown):
         R.apply(self.rs, ps, fb.stencil_bits)
         vp = self.viewport.data
         D.viewport_state(ps, vp, fb.width, fb.height, verts.transformed)
-        dropped = None
+        dropped = eye_z = None
         if verts.transformed:
             clip, rhw, dropped = D.transformed_positions(verts, ps.i[S.I_DEPTH_TEST] != 0 and fb.depth_bits > 0)
             diffuse, specular = verts.diffuse, verts.specular
@@ -327,12 +328,13 @@ class Device3(Unknown):
             world, view, proj = (self.transforms[t] for t in TRANSFORM_STATES)
             clip = D.clip_positions(verts, world, view, proj, vp)
             diffuse, specular = self._light(verts, world, view, flags)
+            eye_z = D.eye_depth(verts, world, view)
         colors = diffuse.copy()
         if self.rs[K.D3DRENDERSTATE_SPECULARENABLE]:
             colors[:, :3] = np.minimum(colors[:, :3] + specular[:, :3], 1.0)
-        from .texture import bind_texture
         tex = bind_texture(self, ps, verts)
-        attrs = D.attributes(colors, tex, rhw, ps)
+        fog = fog_coordinates(self, ps, verts, clip, specular, eye_z)
+        attrs = D.attributes(colors, tex, fog, rhw, ps)
         fill = {K.D3DFILL_POINT: "point", K.D3DFILL_WIREFRAME: "wireframe"}.get(
             self.rs[K.D3DRENDERSTATE_FILLMODE], "solid")
         D.draw(fb, ps, ptype, np.ascontiguousarray(clip), attrs, idx, fill, dropped)

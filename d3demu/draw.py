@@ -58,6 +58,15 @@ def clip_positions(verts, world, view, proj, vp):
     return v @ (world @ view @ proj @ clip_volume_matrix(vp))
 
 
+def eye_depth(verts, world, view):
+    """Eye-space z of untransformed vertices (vertex fog)."""
+    n = len(verts.position)
+    v = np.empty((n, 4))
+    v[:, :3] = verts.position
+    v[:, 3] = 1.0
+    return (v @ (world @ view))[:, 2]
+
+
 def transformed_positions(verts, depth_test):
     """Pre-transformed vertices as positions with w = 1 and their perspective weights.
 
@@ -77,12 +86,16 @@ def transformed_positions(verts, depth_test):
     return clip, rhw, behind
 
 
-def attributes(colors, tex, rhw, ps):
-    """The attribute array: RGBA, then texture coordinates, then the rhw weight; sets the
-    state's column slots to match."""
+def attributes(colors, tex, fog, rhw, ps):
+    """The attribute array: RGBA, then texture coordinates, the fog coordinate and the rhw
+    weight; sets the state's column slots to match."""
     cols = [colors]
     ncol = 4
     ps.i[S.I_SMOOTH_FROM] = 4
+    if fog is not None:
+        ps.i[S.I_FOG_COL] = ncol
+        cols.append(fog[:, None])
+        ncol += 1
     if tex is not None:
         ps.i[S.I_TEX_COL] = ncol
         # s, t and q (core's texture columns), q = 1.
