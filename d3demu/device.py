@@ -37,6 +37,24 @@ TRANSFORM_STATES = (K.D3DTRANSFORMSTATE_WORLD, K.D3DTRANSFORMSTATE_VIEW, K.D3DTR
 MAX_VERTICES = 1 << 24
 
 
+def _indices(memory, nindices, nverts):
+    """The WORD indices as int64, or None when the memory is short or an index names a
+    vertex past nverts (undefined in C; here the draw is refused)."""
+    raw = as_bytes(memory)
+    if raw is None or not 0 <= nindices <= MAX_VERTICES or 2 * nindices > raw.size:
+        return None
+    idx = raw[:2 * nindices].view(np.uint16).astype(np.int64)
+    if len(idx) and idx.max() >= nverts:
+        return None
+    return idx
+
+
+def _strided(lay, data, count):
+    if data is None or not 0 <= count <= MAX_VERTICES:
+        return None
+    return decode_strided(lay, data, count)
+
+
 def matrix_array(m):
     """A D3DMATRIX as a 4x4 float64 array (row i = _i1.._i4)."""
     return np.array([[getattr(m, f"_{r}{c}") for c in range(1, 5)] for r in range(1, 5)], np.float64)
@@ -265,35 +283,26 @@ class Device3(Unknown):
         hr, lay = self._check_draw(ptype, fvf)
         if hr != E.D3D_OK:
             return hr
-        raw = as_bytes(vertices)
-        if raw is None or not 0 <= count <= MAX_VERTICES or count * lay.stride > raw.size:
+        verts = self._vertices(lay, vertices, count)
+        if verts is None:
             return E.DDERR_INVALIDPARAMS
-        verts = decode(lay, raw, count)
         return self._draw(ptype, verts, np.arange(count, dtype=np.int64), flags)
 
     def DrawIndexedPrimitive(self, ptype, fvf, vertices, nverts, indices, nindices, flags=0):
         hr, lay = self._check_draw(ptype, fvf)
         if hr != E.D3D_OK:
             return hr
-        raw = as_bytes(vertices)
-        iraw = as_bytes(indices)
-        if (raw is None or iraw is None or not 0 <= nverts <= MAX_VERTICES or nverts * lay.stride > raw.size
-                or not 0 <= nindices <= MAX_VERTICES or 2 * nindices > iraw.size):
+        verts = self._vertices(lay, vertices, nverts)
+        idx = _indices(indices, nindices, nverts)
+        if verts is None or idx is None:
             return E.DDERR_INVALIDPARAMS
-        # Indices are WORDs; one naming a vertex past nverts is the program's error in C
-        # (undefined there): here it draws nothing.
-        idx = iraw[:2 * nindices].view(np.uint16).astype(np.int64)
-        if len(idx) and idx.max() >= nverts:
-            return E.DDERR_INVALIDPARAMS
-        return self._draw(ptype, decode(lay, raw, nverts), idx, flags)
+        return self._draw(ptype, verts, idx, flags)
 
     def DrawPrimitiveStrided(self, ptype, fvf, data, count, flags=0):
         hr, lay = self._check_draw(ptype, fvf)
         if hr != E.D3D_OK:
             return hr
-        if data is None or not 0 <= count <= MAX_VERTICES:
-            return E.DDERR_INVALIDPARAMS
-        verts = decode_strided(fvf, lay, data, count)
+        verts = _strided(lay, data, count)
         if verts is None:
             return E.DDERR_INVALIDPARAMS
         return self._draw(ptype, verts, np.arange(count, dtype=np.int64), flags)
@@ -302,14 +311,19 @@ class Device3(Unknown):
         hr, lay = self._check_draw(ptype, fvf)
         if hr != E.D3D_OK:
             return hr
-        iraw = as_bytes(indices)
-        if data is None or iraw is None or not 0 <= nverts <= MAX_VERTICES or 2 * nindices > iraw.size:
-            return E.DDERR_INVALIDPARAMS
-        verts = decode_strided(fvf, lay, data, nverts)
-        idx = iraw[:2 * nindices].view(np.uint16).astype(np.int64)
-        if verts is None or (len(idx) and idx.max() >= nverts):
+        verts = _strided(lay, data, nverts)
+        idx = _indices(indices, nindices, nverts)
+        if verts is None or idx is None:
             return E.DDERR_INVALIDPARAMS
         return self._draw(ptype, verts, idx, flags)
+
+    @staticmethod
+    def _vertices(lay, memory, count):
+        """count vertices of layout lay from memory, or None when it holds fewer."""
+        raw = as_bytes(memory)
+        if raw is None or not 0 <= count <= MAX_VERTICES or count * lay.stride > raw.size:
+            return None
+        return decode(lay, raw, count)
 
     def _draw(self, ptype, verts, idx, flags):
         if len(idx) == 0:

@@ -82,58 +82,63 @@ def d3dcolor_rgba(words):
     return np.stack([(w >> 16) & 255, (w >> 8) & 255, w & 255, (w >> 24) & 255], axis=1) / 255.0
 
 
-def _floats(rows, off, n):
-    return np.ascontiguousarray(rows[:, off:off + 4 * n]).view(np.float32).astype(np.float64)
+def _floats(rows, n):
+    return np.ascontiguousarray(rows[:, :4 * n]).view(np.float32).astype(np.float64)
 
 
-def _words(rows, off):
-    return np.ascontiguousarray(rows[:, off:off + 4]).view(np.uint32)[:, 0]
+def _colours(rows):
+    return d3dcolor_rgba(np.ascontiguousarray(rows).view(np.uint32)[:, 0])
 
 
-def decode(lay, raw, count, stride=None):
-    """Vertices from raw bytes (count vertices of lay.stride bytes, or `stride`)."""
-    stride = lay.stride if stride is None else stride
-    rows = raw[:count * stride].reshape(count, stride)
-    pos = _floats(rows, lay.position, 4 if lay.transformed else 3)
-    normal = _floats(rows, lay.normal, 3) if lay.normal is not None else None
+# Components of a vertex: (name in D3DDRAWPRIMITIVESTRIDEDDATA, Layout field, bytes).
+_COMPONENTS = (("position", "position", None), ("normal", "normal", 12), ("diffuse", "diffuse", 4),
+               ("specular", "specular", 4), ("textureCoords", "tex0", 8))
+
+
+def _vertices(lay, count, rows):
+    """Vertices from the byte rows (count, size) of each component present (a dict)."""
+    white = np.ones((count, 4))
+    black = np.tile([0.0, 0.0, 0.0, 1.0], (count, 1))
     return Vertices(
-        pos, normal,
-        d3dcolor_rgba(_words(rows, lay.diffuse)) if lay.diffuse is not None else np.ones((count, 4)),
-        d3dcolor_rgba(_words(rows, lay.specular)) if lay.specular is not None
-        else np.tile([0.0, 0.0, 0.0, 1.0], (count, 1)),
-        _floats(rows, lay.tex0, 2) if lay.tex0 is not None else None,
-        lay.transformed, lay.diffuse is not None, lay.specular is not None)
+        _floats(rows["position"], 4 if lay.transformed else 3),
+        _floats(rows["normal"], 3) if "normal" in rows else None,
+        _colours(rows["diffuse"]) if "diffuse" in rows else white,
+        _colours(rows["specular"]) if "specular" in rows else black,
+        _floats(rows["textureCoords"], 2) if "textureCoords" in rows else None,
+        lay.transformed, "diffuse" in rows, "specular" in rows)
 
 
-def decode_strided(fvf, lay, data, count):
-    """Vertices from D3DDRAWPRIMITIVESTRIDEDDATA: each component from its own (memory, stride)."""
-    parts = {}
-    for name, present in (("position", True), ("normal", lay.normal is not None),
-                          ("diffuse", lay.diffuse is not None), ("specular", lay.specular is not None),
-                          ("textureCoords", lay.tex0 is not None)):
-        if not present:
-            continue
+def _present(lay):
+    for name, field, size in _COMPONENTS:
+        off = getattr(lay, field)
+        if off is not None:
+            yield name, off, size or (16 if lay.transformed else 12)
+
+
+def decode(lay, raw, count):
+    """Vertices from raw bytes: count vertices of lay.stride bytes each."""
+    rows = raw[:count * lay.stride].reshape(count, lay.stride)
+    return _vertices(lay, count, {name: rows[:, off:off + size] for name, off, size in _present(lay)})
+
+
+def decode_strided(lay, data, count):
+    """Vertices from D3DDRAWPRIMITIVESTRIDEDDATA, each component from its own memory and
+    stride (texture coordinates from set 0); None when a component's memory is short."""
+    rows = {}
+    for name, _, size in _present(lay):
         comp = getattr(data, name)
         if name == "textureCoords":
             comp = comp[0]
         raw = as_bytes(comp.lpvData)
-        size = {"position": 16 if lay.transformed else 12, "normal": 12, "diffuse": 4, "specular": 4,
-                "textureCoords": 8}[name]
         stride = int(comp.dwStride)
-        if raw is None or stride < size or count and (count - 1) * stride + size > raw.size:
+        if raw is None or stride < size or (count and (count - 1) * stride + size > raw.size):
             return None
+        # The last vertex may end before a whole stride: pad the memory to count strides.
         padded = np.zeros(count * stride, np.uint8)
         n = min(raw.size, count * stride)
         padded[:n] = raw[:n]
-        parts[name] = padded.reshape(count, stride)[:, :size]
-    pos = _floats(parts["position"], 0, 4 if lay.transformed else 3)
-    return Vertices(
-        pos, _floats(parts["normal"], 0, 3) if "normal" in parts else None,
-        d3dcolor_rgba(_words(parts["diffuse"], 0)) if "diffuse" in parts else np.ones((count, 4)),
-        d3dcolor_rgba(_words(parts["specular"], 0)) if "specular" in parts
-        else np.tile([0.0, 0.0, 0.0, 1.0], (count, 1)),
-        _floats(parts["textureCoords"], 0, 2) if "textureCoords" in parts else None,
-        lay.transformed, "diffuse" in parts, "specular" in parts)
+        rows[name] = padded.reshape(count, stride)[:, :size]
+    return _vertices(lay, count, rows)
 
 
 PRIMITIVE_TYPES = (K.D3DPT_POINTLIST, K.D3DPT_LINELIST, K.D3DPT_LINESTRIP, K.D3DPT_TRIANGLELIST,
