@@ -275,7 +275,8 @@ class Device3(Unknown):
             return E.D3DERR_INVALIDVERTEXFORMAT, None
         if self.viewport is None or self.viewport.data is None:
             return E.D3DERR_INVALIDCURRENTVIEWPORT, None
-        if self.target.locked is not None:
+        z = self.target.z_buffer()
+        if self.target.locked is not None or (z is not None and z.locked is not None):
             return E.DDERR_SURFACEBUSY, None
         return E.D3D_OK, lay
 

@@ -128,6 +128,15 @@ def _draw_while_locked(s):
     return hr
 
 
+def _draw_while_z_locked(s):
+    ddsd = DDSURFACEDESC2()
+    ddsd.dwSize = sizeof(ddsd)
+    assert s.z.Lock(None, ddsd, DDLOCK_WAIT, None) == DD_OK
+    hr = _draw(s)
+    assert s.z.Unlock(None) == DD_OK
+    return hr
+
+
 def _bad_transform_state(s):
     return s.dev.SetTransform(4, D3DMATRIX())
 
@@ -148,6 +157,7 @@ CASES = [
     ("vertex memory shorter than the count", _in_scene(_short_vertex_memory), DDERR_INVALIDPARAMS),
     ("an index past the vertices", _in_scene(_index_out_of_range), DDERR_INVALIDPARAMS),
     ("drawing into a locked target", _in_scene(_draw_while_locked), DDERR_SURFACEBUSY),
+    ("drawing with the Z buffer locked", _in_scene(_draw_while_z_locked), DDERR_SURFACEBUSY),
     ("CreateDevice without DDSCAPS_3DDEVICE", _device_without_3d_caps, DDERR_INVALIDCAPS),
     ("AddAttachedSurface twice", _attach_z_twice, DDERR_SURFACEALREADYATTACHED),
     ("AddAttachedSurface to itself", _attach_to_itself, DDERR_CANNOTATTACHSURFACE),
