@@ -71,6 +71,7 @@ def draw_points(clip, attrs, idx, ist, fst, color, ds, tex, tex_levels):
     tex_out = np.zeros(4)
     tex_tmp = np.zeros(4)
     pgx, pgy = (1.0, 1.0) if ist[S.I_POINT_CLIP_XY] != 0 else guard_band(fst)
+    tie_high = ist[S.I_TIE_HIGH] != 0
     for p in range(idx.shape[0]):
         v = clip[idx[p]]
         # A point outside the view volume or a user clip plane is discarded whole.
@@ -81,8 +82,12 @@ def draw_points(clip, attrs, idx, ist, fst, color, ds, tex, tex_levels):
         u = np.rint(xw * one) / one - cen
         w = np.rint(yw * one) / one - cen
         if size % 2 == 1:
-            i0 = int(math.floor(u + 0.5)) - (size - 1) // 2
-            j0 = int(math.floor(w + 0.5)) - (size - 1) // 2
+            if tie_high:
+                i0 = int(math.floor(u + 0.5)) - (size - 1) // 2
+                j0 = int(math.floor(w + 0.5)) - (size - 1) // 2
+            else:
+                i0 = int(math.ceil(u - 0.5)) - (size - 1) // 2
+                j0 = int(math.ceil(w - 0.5)) - (size - 1) // 2
         else:
             i0 = int(math.floor(u)) + 1 - size // 2
             j0 = int(math.floor(w)) + 1 - size // 2
@@ -102,7 +107,7 @@ def draw_points(clip, attrs, idx, ist, fst, color, ds, tex, tex_levels):
 
 
 @njit(cache=True)
-def _diamond_exit(delta, slope):
+def _diamond_exit(delta, slope, tie_high):
     """How far along the travel direction, from the diamond's centre, a line leaves it.
 
     The line passes the centre's major coordinate at minor offset delta and moves `slope`
@@ -112,9 +117,9 @@ def _diamond_exit(delta, slope):
     h = 0.5
     if abs(delta) == 0.5:
         # The line runs through the corner two diamonds share: it exits the one on the
-        # high side (a hair-larger diamond), as llvmpipe picks, keeping the spec's one
-        # pixel per column.
-        if delta > 0.0:
+        # tie side (a hair-larger diamond; the high one as llvmpipe picks for GL, the low
+        # one for D3D: I_TIE_HIGH), keeping the spec's one pixel per column.
+        if (delta > 0.0) == tie_high:
             return -1.0
         h = 0.5 + 1e-9
     elif not abs(delta) < 0.5:
@@ -196,6 +201,7 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
     tex_out = np.zeros(4)
     tex_tmp = np.zeros(4)
     rhw_col = ist[S.I_RHW_COL] if ist[S.I_RHW_COL] < k else -1
+    tie_high = ist[S.I_TIE_HIGH] != 0
     stipple = ist[S.I_LINE_STIPPLE] != 0
     sfactor = max(np.int64(1), ist[S.I_LINE_STIPPLE_FACTOR])
     spattern = ist[S.I_LINE_STIPPLE_PATTERN]
@@ -275,11 +281,11 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
                 minor = ua + t * du
             n0 = int(math.ceil(minor - width * 0.5))
             if width == 1:
-                if minor - n0 == 0.5:
-                    n0 += 1  # exactly between two centres: the high one (see _diamond_exit)
+                if minor - n0 == 0.5 and tie_high:
+                    n0 += 1  # exactly between two centres: the tie side (see _diamond_exit)
                 # Diamond exit (spec 3.4.1): drawn when the segment leaves the diamond
                 # |du| + |dv| < 1/2 of pixel (m, n0), n0 the row nearest the line at m.
-                t_exit = _diamond_exit(minor - n0, slope)
+                t_exit = _diamond_exit(minor - n0, slope, tie_high)
                 if t_exit < 0.0:
                     continue
                 p_exit = m + sdir * t_exit
@@ -293,9 +299,9 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
                     # A stippled wide line is the stippled thin line widened (measured:
                     # llvmpipe draws exactly the columns where the thin line has a fragment).
                     nc = int(math.ceil(minor - 0.5))
-                    if minor - nc == 0.5:
+                    if minor - nc == 0.5 and tie_high:
                         nc += 1
-                    tc = _diamond_exit(minor - nc, slope)
+                    tc = _diamond_exit(minor - nc, slope, tie_high)
                     if tc < 0.0:
                         continue
                     e = (m + sdir * tc - start) * sdir

@@ -58,6 +58,11 @@ I_RHW_COL = next(_i)
 # Points outside the view volume's x/y are discarded (GL, 1); 0 leaves x/y to the raster
 # rectangle (D3D's pre-transformed points, whose clip space is the screen itself).
 I_POINT_CLIP_XY = next(_i)
+# Where a point's centre or a thin line's minor position falls exactly between two pixel
+# centres: 1 takes the higher pixel index (llvmpipe's GL rule, measured), 0 the lower
+# (Wine's D3D on llvmpipe, measured: its storage rows run top first, so both pick the
+# pixel above on the screen, and in x GL takes the right one, D3D the left).
+I_TIE_HIGH = next(_i)
 N_ISTATE = next(_i)
 
 _f = iter(range(1000))
@@ -108,6 +113,7 @@ class PipelineState:
         i[I_LOGIC_OP] = codes.LOGIC_OFF
         i[I_RHW_COL] = -1
         i[I_POINT_CLIP_XY] = 1
+        i[I_TIE_HIGH] = 1
         i[I_LINE_STIPPLE_FACTOR] = 1
         i[I_LINE_STIPPLE_PATTERN] = 0xFFFF
         i[I_POLY_STIPPLE_ROWS:I_POLY_STIPPLE_ROWS + 32] = 0xFFFFFFFF

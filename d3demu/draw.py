@@ -28,6 +28,7 @@ def viewport_state(ps, vp, width, height, transformed):
     f[S.F_PIXEL_CENTER] = 0.0
     f[S.F_Z_SCALE], f[S.F_Z_BIAS], f[S.F_Z_CLIP_MIN] = 1.0, 0.0, 0.0
     i[S.I_POINT_CLIP_XY] = 0 if transformed else 1
+    i[S.I_TIE_HIGH] = 0
     if transformed:
         f[S.F_VP_X], f[S.F_VP_Y], f[S.F_VP_W], f[S.F_VP_H], f[S.F_Y_SIGN] = -1.0, -1.0, 2.0, 2.0, 1.0
         f[S.F_DEPTH_NEAR], f[S.F_DEPTH_FAR] = 0.0, 1.0

@@ -73,7 +73,9 @@ def defaults(z_attached):
         K.D3DRENDERSTATE_SHADEMODE: K.D3DSHADE_GOURAUD,
         K.D3DRENDERSTATE_LINEPATTERN: 0,
         K.D3DRENDERSTATE_MONOENABLE: 0,
-        K.D3DRENDERSTATE_ROP2: 13,  # R2_COPYPEN
+        # R2_COPYPEN and ~0, the DX6 SDK's defaults; Wine 8 reads 0 for both (wined3d leaves
+        # these unsupported states uninitialised).
+        K.D3DRENDERSTATE_ROP2: 13,
         K.D3DRENDERSTATE_PLANEMASK: 0xFFFFFFFF,
         K.D3DRENDERSTATE_ZWRITEENABLE: 1,
         K.D3DRENDERSTATE_ALPHATESTENABLE: 0,
