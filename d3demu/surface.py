@@ -247,6 +247,10 @@ class Surface(Unknown):
     def Blt(self, lpDestRect, src, lpSrcRect, flags, fx):
         if self.locked is not None or (src is not None and src.locked is not None):
             return E.DDERR_SURFACEBUSY
+        if getattr(self, "clipper", None) is not None and lpDestRect is not None:
+            lpDestRect, lpSrcRect = self._clip_to_surface(lpDestRect, src, lpSrcRect)
+            if lpDestRect is None:
+                return E.DD_OK      # clipped away whole
         dst = _rect(lpDestRect, self.width, self.height)
         if dst is None:
             return E.DDERR_INVALIDRECT
@@ -284,6 +288,24 @@ class Surface(Unknown):
         if self.caps & K.DDSCAPS_PRIMARYSURFACE and x1 > x0 and y1 > y0:
             present.capture(self.plane[y0:y1, x0:x1])
         return E.DD_OK
+
+    def _clip_to_surface(self, dest, src, src_rect):
+        """With a clipper attached, a destination reaching off the surface (a window partly
+        off the screen) is cut to it, and the source rect in proportion. (None, None) when
+        nothing is left."""
+        x0, y0, x1, y1 = int(dest.left), int(dest.top), int(dest.right), int(dest.bottom)
+        cx0, cy0, cx1, cy1 = max(x0, 0), max(y0, 0), min(x1, self.width), min(y1, self.height)
+        if cx0 >= cx1 or cy0 >= cy1:
+            return None, None
+        if (cx0, cy0, cx1, cy1) == (x0, y0, x1, y1):
+            return dest, src_rect
+        if src is not None and x1 > x0 and y1 > y0:
+            sr = _rect(src_rect, src.width, src.height) or (0, 0, src.width, src.height)
+            sx = (sr[2] - sr[0]) / (x1 - x0)
+            sy = (sr[3] - sr[1]) / (y1 - y0)
+            src_rect = RECT(sr[0] + round((cx0 - x0) * sx), sr[1] + round((cy0 - y0) * sy),
+                            sr[0] + round((cx1 - x0) * sx), sr[1] + round((cy1 - y0) * sy))
+        return RECT(cx0, cy0, cx1, cy1), src_rect
 
     def BltFast(self, x, y, src, lpSrcRect, flags):
         if src is None:

@@ -78,3 +78,21 @@ def test_blt_to_the_primary_writes_the_png(tmp_path):
     from PIL import Image
     img = np.asarray(Image.open(tmp_path / "f1.png"))
     assert img.shape == (4, 8, 3) and (img == (255, 0, 0)).all()
+
+
+def test_with_a_clipper_a_window_off_the_screen_is_cut_to_it():
+    s = Setup(8, 4)
+    s.clear(flags=D3DCLEAR_TARGET, color=0x00336699)
+    fx = DDBLTFX()
+    fx.dwSize = sizeof(fx)
+    fx.dwFillColor = 0x00FF0000
+    assert s.target.Blt(RECT(0, 0, 4, 4), None, None, DDBLT_COLORFILL, fx) == DD_OK
+    _, primary = s.dd4.CreateSurface(desc(DDSCAPS_PRIMARYSURFACE), None)
+    # Without a clipper DirectDraw refuses a rect off the surface; with one it clips.
+    assert primary.Blt(RECT(636, 0, 644, 4), s.target, None, DDBLT_WAIT, None) == DDERR_INVALIDRECT
+    hr, clipper = s.dd4.CreateClipper(0, None)
+    assert primary.SetClipper(clipper) == DD_OK
+    assert primary.Blt(RECT(636, 0, 644, 4), s.target, None, DDBLT_WAIT, None) == DD_OK
+    frame = present.captured()[-1]
+    assert frame.shape == (4, 4, 4) and (frame[..., :3] == (255, 0, 0)).all()
+    assert primary.Blt(RECT(700, 0, 708, 4), s.target, None, DDBLT_WAIT, None) == DD_OK

@@ -1,0 +1,182 @@
+"""d3dutil.py: the little helpers every DirectX 6 SDK sample pulled in with
+`#include "D3DUtil.h"` and `"D3DMath.h"` (the D3DFrame library of the SDK's d3dim
+samples), for the DX6 ports in this directory (d3d_*.py).
+
+Written here after the headers' interfaces, not copied: ZeroMemory (windows.h),
+CopyMemory, D3DUtil_InitSurfaceDesc / InitViewport / InitMaterial / InitLight, the D3DUtil_Set*Matrix
+family and D3DMath_MatrixMultiply, plus the D3D_OVERLOADS vector operators the C++ used
+(`vAt - vFrom`, CrossProduct, Normalize) as functions.
+
+Conventions, as Direct3D's: left-handed coordinates, row vectors (v' = v M, translation in
+_41.._43). D3DMath_MatrixMultiply(q, a, b) makes q = a * b, the transform that applies a
+first and then b (the SDK's own version multiplied in the other order; this one says what
+it does).
+"""
+import ctypes
+import math
+
+from d3demu import D3DLIGHT2, D3DMATERIAL, D3DMATRIX, D3DVECTOR, D3DVIEWPORT2, sizeof
+
+TRUE, FALSE = 1, 0
+
+
+def ZeroMemory(dest, length):
+    """windows.h: fill `length` bytes of a ctypes structure (or array) with zeros."""
+    ctypes.memset(ctypes.addressof(dest), 0, length)
+
+
+def CopyMemory(dest, src, length):
+    """windows.h: copy `length` bytes from one ctypes structure into another (C's
+    `*pDest = *pSrc` for structures)."""
+    ctypes.memmove(ctypes.addressof(dest), ctypes.addressof(src), length)
+
+
+# ------------------------------------------------------------------ structure set-up
+def D3DUtil_InitSurfaceDesc(ddsd, dwFlags=0, dwCaps=0):
+    ZeroMemory(ddsd, sizeof(ddsd))
+    ddsd.dwSize = sizeof(ddsd)
+    ddsd.dwFlags = dwFlags
+    ddsd.ddsCaps.dwCaps = dwCaps
+    ddsd.ddpfPixelFormat.dwSize = 32
+
+
+def D3DUtil_InitViewport(vdesc, dwWidth=0, dwHeight=0):
+    """A D3DVIEWPORT2 over the whole target: clip volume x -1..1, y 1..-1, z 0..1."""
+    ZeroMemory(vdesc, sizeof(D3DVIEWPORT2))
+    vdesc.dwSize = sizeof(D3DVIEWPORT2)
+    vdesc.dwWidth = dwWidth
+    vdesc.dwHeight = dwHeight
+    vdesc.dvClipX = -1.0
+    vdesc.dvClipY = 1.0
+    vdesc.dvClipWidth = 2.0
+    vdesc.dvClipHeight = 2.0
+    vdesc.dvMinZ = 0.0
+    vdesc.dvMaxZ = 1.0
+
+
+def D3DUtil_InitMaterial(mtrl, r=0.0, g=0.0, b=0.0, a=1.0):
+    """Diffuse and ambient (r, g, b, a); no specular, no emission."""
+    ZeroMemory(mtrl, sizeof(D3DMATERIAL))
+    mtrl.dwSize = sizeof(D3DMATERIAL)
+    mtrl.dcvDiffuse.r = mtrl.dcvAmbient.r = r
+    mtrl.dcvDiffuse.g = mtrl.dcvAmbient.g = g
+    mtrl.dcvDiffuse.b = mtrl.dcvAmbient.b = b
+    mtrl.dcvDiffuse.a = mtrl.dcvAmbient.a = a
+
+
+def D3DUtil_InitLight(light, ltType, x=0.0, y=0.0, z=0.0):
+    """A white, active D3DLIGHT2 of type ltType at (x, y, z), pointing from there to the
+    origin; no attenuation, unlimited range."""
+    ZeroMemory(light, sizeof(D3DLIGHT2))
+    light.dwSize = sizeof(D3DLIGHT2)
+    light.dltType = ltType
+    light.dcvColor.r = light.dcvColor.g = light.dcvColor.b = 1.0
+    light.dvPosition.x, light.dvPosition.y, light.dvPosition.z = x, y, z
+    d = Normalize(D3DVECTOR(-x, -y, -z)) if (x or y or z) else D3DVECTOR(0.0, 0.0, 1.0)
+    light.dvDirection.x, light.dvDirection.y, light.dvDirection.z = d.x, d.y, d.z
+    light.dvAttenuation0 = 1.0
+    light.dvRange = math.sqrt(3.402823466e38)   # D3DLIGHT_RANGE_MAX
+    light.dwFlags = 1                          # D3DLIGHT_ACTIVE
+
+
+# ------------------------------------------------------------------ vectors (D3D_OVERLOADS)
+def VectorSub(a, b):
+    return D3DVECTOR(a.x - b.x, a.y - b.y, a.z - b.z)
+
+
+def DotProduct(a, b):
+    return a.x * b.x + a.y * b.y + a.z * b.z
+
+
+def CrossProduct(a, b):
+    return D3DVECTOR(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x)
+
+
+def Normalize(v):
+    n = math.sqrt(DotProduct(v, v))
+    return D3DVECTOR(v.x / n, v.y / n, v.z / n)
+
+
+# ------------------------------------------------------------------ matrices
+def D3DUtil_SetIdentityMatrix(m):
+    ZeroMemory(m, sizeof(D3DMATRIX))
+    m._11 = m._22 = m._33 = m._44 = 1.0
+
+
+def D3DUtil_SetTranslateMatrix(m, tx, ty, tz):
+    D3DUtil_SetIdentityMatrix(m)
+    m._41, m._42, m._43 = tx, ty, tz
+
+
+def D3DUtil_SetScaleMatrix(m, sx, sy, sz):
+    D3DUtil_SetIdentityMatrix(m)
+    m._11, m._22, m._33 = sx, sy, sz
+
+
+def D3DUtil_SetRotateXMatrix(mat, fRads):
+    D3DUtil_SetIdentityMatrix(mat)
+    mat._22 = math.cos(fRads)
+    mat._23 = math.sin(fRads)
+    mat._32 = -math.sin(fRads)
+    mat._33 = math.cos(fRads)
+
+
+def D3DUtil_SetRotateYMatrix(mat, fRads):
+    D3DUtil_SetIdentityMatrix(mat)
+    mat._11 = math.cos(fRads)
+    mat._13 = -math.sin(fRads)
+    mat._31 = math.sin(fRads)
+    mat._33 = math.cos(fRads)
+
+
+def D3DUtil_SetViewMatrix(mat, vFrom, vAt, vWorldUp):
+    """A left-handed look-at: the eye at vFrom looking at vAt, vWorldUp up on the screen.
+    Returns E_INVALIDARG-like False when the directions are degenerate, else True."""
+    vView = VectorSub(vAt, vFrom)
+    fLength = math.sqrt(DotProduct(vView, vView))
+    if fLength < 1e-6:
+        return False
+    vView = D3DVECTOR(vView.x / fLength, vView.y / fLength, vView.z / fLength)
+    fDotProduct = DotProduct(vWorldUp, vView)
+    vUp = D3DVECTOR(vWorldUp.x - fDotProduct * vView.x, vWorldUp.y - fDotProduct * vView.y,
+                    vWorldUp.z - fDotProduct * vView.z)
+    fLength = math.sqrt(DotProduct(vUp, vUp))
+    if fLength < 1e-6:
+        return False
+    vUp = D3DVECTOR(vUp.x / fLength, vUp.y / fLength, vUp.z / fLength)
+    vRight = CrossProduct(vUp, vView)
+    D3DUtil_SetIdentityMatrix(mat)
+    mat._11, mat._12, mat._13 = vRight.x, vUp.x, vView.x
+    mat._21, mat._22, mat._23 = vRight.y, vUp.y, vView.y
+    mat._31, mat._32, mat._33 = vRight.z, vUp.z, vView.z
+    mat._41 = -DotProduct(vFrom, vRight)
+    mat._42 = -DotProduct(vFrom, vUp)
+    mat._43 = -DotProduct(vFrom, vView)
+    return True
+
+
+def D3DUtil_SetProjectionMatrix(mat, fFOV=1.570795, fAspect=1.0, fNearPlane=1.0, fFarPlane=1000.0):
+    """A left-handed perspective: fFOV the vertical field of view in radians, fAspect the
+    height / width ratio (as the SDK's), z from 0 at the near plane to 1 at the far plane."""
+    if abs(fFarPlane - fNearPlane) < 0.01 or abs(math.sin(fFOV / 2)) < 0.01:
+        return False
+    h = math.cos(fFOV / 2) / math.sin(fFOV / 2)
+    w = fAspect * h
+    Q = fFarPlane / (fFarPlane - fNearPlane)
+    ZeroMemory(mat, sizeof(D3DMATRIX))
+    mat._11 = w
+    mat._22 = h
+    mat._33 = Q
+    mat._34 = 1.0
+    mat._43 = -Q * fNearPlane
+    return True
+
+
+def D3DMath_MatrixMultiply(q, a, b):
+    """q = a * b (row vectors: a applies first, then b); q may be a or b."""
+    A = [[getattr(a, "_%d%d" % (r, c)) for c in range(1, 5)] for r in range(1, 5)]
+    B = [[getattr(b, "_%d%d" % (r, c)) for c in range(1, 5)] for r in range(1, 5)]
+    for r in range(4):
+        for c in range(4):
+            setattr(q, "_%d%d" % (r + 1, c + 1), sum(A[r][k] * B[k][c] for k in range(4)))
+
