@@ -10,6 +10,7 @@ from . import guids as G
 from . import hresults as E
 from . import pixelformats as PF
 from .com import Unknown
+from .direct3d import Direct3D3
 from .structs import DDSURFACEDESC2
 from .surface import Surface
 
@@ -41,7 +42,6 @@ class DirectDraw(Unknown):
                 G.IID_IDirect3D3: self._direct3d, G.IID_IDirect3D2: self._direct3d}
 
     def _direct3d(self):
-        from .direct3d import Direct3D3
         if self.obj.direct3d is None:
             self.obj.direct3d = Direct3D3(self)
         return self.obj.direct3d

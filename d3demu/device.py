@@ -23,6 +23,7 @@ from . import guids as G
 from . import hresults as E
 from . import lighting
 from . import renderstates as R
+from .caps import fill_device_desc
 from .com import Unknown
 from .fog import fog_coordinates
 from .texture import bind_texture, stage_default
@@ -90,7 +91,6 @@ class Device3(Unknown):
 
     # -- caps -----------------------------------------------------------------------------
     def GetCaps(self, hal, hel):
-        from .caps import fill_device_desc
         for desc, hw in ((hal, True), (hel, False)):
             if desc is None or desc.dwSize != ctypes.sizeof(type(desc)):
                 return E.DDERR_INVALIDPARAMS

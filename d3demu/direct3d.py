@@ -10,6 +10,8 @@ from .caps import DEVICES, fill_device_desc
 from .com import Unknown
 from .device import Device3
 from .structs import D3DDEVICEDESC, DDPIXELFORMAT
+from .surface import Surface
+from .texture import Texture2
 from .viewport import Light, Material3, Viewport3
 
 
@@ -39,7 +41,6 @@ class Direct3D3(Unknown):
         return isinstance(self._handles.get(handle), Material3)
 
     def texture_by_handle(self, handle):
-        from .texture import Texture2
         t = self._handles.get(handle)
         return t if isinstance(t, Texture2) else None
 
@@ -76,7 +77,6 @@ class Direct3D3(Unknown):
             return E.CLASS_E_NOAGGREGATION, None
         if not any(guid == d[0] for d in DEVICES):
             return E.DDERR_INVALIDPARAMS, None
-        from .surface import Surface
         if not isinstance(surface, Surface):
             return E.DDERR_INVALIDPARAMS, None
         if not surface.caps & K.DDSCAPS_3DDEVICE or surface.caps & K.DDSCAPS_ZBUFFER or surface.rgb is None:

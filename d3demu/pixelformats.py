@@ -8,6 +8,7 @@ these masks; we follow the masks, which describe the memory on Windows.
 Colour surfaces keep core's RGBA8 plane and pack it into the surface's own format when
 locked (rgb_pack / rgb_unpack).
 """
+import ctypes
 from dataclasses import dataclass
 
 import numpy as np
@@ -15,6 +16,7 @@ import numpy as np
 from core import formats as core_formats
 
 from . import constants as K
+from .structs import DDPIXELFORMAT
 
 
 @dataclass(frozen=True)
@@ -44,7 +46,6 @@ Z_FORMATS = (
 
 def fill_z_pixel_format(ddpf, zf):
     """Describe zf in a DDPIXELFORMAT (every field written, as Wine does)."""
-    from .structs import DDPIXELFORMAT
     ctypes_zero(ddpf, DDPIXELFORMAT)
     ddpf.dwSize = 32
     ddpf.dwFlags = K.DDPF_ZBUFFER | (K.DDPF_STENCILBUFFER if zf.stencil_mask else 0)
@@ -107,7 +108,6 @@ DISPLAY_FORMAT = XRGB8888
 
 
 def fill_rgb_pixel_format(ddpf, rf):
-    from .structs import DDPIXELFORMAT
     ctypes_zero(ddpf, DDPIXELFORMAT)
     ddpf.dwSize = 32
     ddpf.dwFlags = K.DDPF_RGB | (K.DDPF_ALPHAPIXELS if rf.a_mask else 0)
@@ -172,5 +172,4 @@ def color_from_d3dcolor(argb, rf):
 
 
 def ctypes_zero(obj, cls):
-    import ctypes
     ctypes.memset(ctypes.addressof(obj), 0, ctypes.sizeof(cls))

@@ -18,6 +18,7 @@ from . import pixelformats as PF
 from . import present
 from .com import Unknown
 from .structs import DDBLTFX, DDSCAPS2, DDSURFACEDESC2, RECT
+from .texture import Texture2
 
 
 def _size_ok(struct, cls):
@@ -82,7 +83,6 @@ class Surface(Unknown):
 
     def texture_interface(self):
         if self.texture is None:
-            from .texture import Texture2
             self.texture = Texture2(self)
         return self.texture
 
