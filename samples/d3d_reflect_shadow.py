@@ -226,30 +226,7 @@ def makeFloor():
 def InitDirectDraw():
     """DirectDraw 4, windowed: the primary surface with a clipper for the window."""
     global g_pDD4, g_pddsPrimary
-    hr, pDD = DirectDrawCreate(None, None)
-    if FAILED(hr):
-        return hr
-    hr, g_pDD4 = pDD.QueryInterface(IID_IDirectDraw4)
-    pDD.Release()
-    if FAILED(hr):
-        return hr
-
-    hr = g_pDD4.SetCooperativeLevel(None, DDSCL_NORMAL)   # hwnd None: there is no window
-    if FAILED(hr):
-        return hr
-
-    ddsd = DDSURFACEDESC2()
-    D3DUtil_InitSurfaceDesc(ddsd, DDSD_CAPS, DDSCAPS_PRIMARYSURFACE)
-    hr, g_pddsPrimary = g_pDD4.CreateSurface(ddsd, None)
-    if FAILED(hr):
-        return hr
-
-    hr, pcClipper = g_pDD4.CreateClipper(0, None)
-    if FAILED(hr):
-        return hr
-    pcClipper.SetHWnd(0, None)
-    hr = g_pddsPrimary.SetClipper(pcClipper)
-    pcClipper.Release()
+    hr, g_pDD4, g_pddsPrimary = D3DFrame_CreateWindowedDirectDraw()
     return hr
 
 
@@ -280,14 +257,6 @@ def EnumDeviceCallback(pGUID, strDesc, strName, pHALDesc, pHELDesc, pContext):
     return D3DENUMRET_CANCEL if bIsHardware else D3DENUMRET_OK
 
 
-def EnumZBufferCallback(pddpf, pddpfDesired):
-    """The first depth/stencil format with enough stencil bits."""
-    if pddpf.dwFlags & DDPF_STENCILBUFFER and pddpf.dwStencilBitDepth >= STENCIL_BITS_NEEDED:
-        CopyMemory(pddpfDesired, pddpf, sizeof(DDPIXELFORMAT))
-        return D3DENUMRET_CANCEL
-    return D3DENUMRET_OK
-
-
 def InitDirect3D():
     """Direct3D 3: pick a device, create the render target and its Z/stencil surface,
     attach them, create the device and a viewport."""
@@ -305,54 +274,9 @@ def InitDirect3D():
     if device.pGUID is None:
         return DDERR_UNSUPPORTED        # no device has the stencil operations needed
     g_guidDevice, g_bHardware, g_bCanZBias = device.pGUID, device.bIsHardware, device.bCanZBias
-    dwMemory = DDSCAPS_VIDEOMEMORY if g_bHardware else DDSCAPS_SYSTEMMEMORY
-
-    # The render target: an offscreen surface the 3D device can draw into.
-    ddsd = DDSURFACEDESC2()
-    D3DUtil_InitSurfaceDesc(ddsd, DDSD_CAPS | DDSD_WIDTH | DDSD_HEIGHT,
-                            DDSCAPS_OFFSCREENPLAIN | DDSCAPS_3DDEVICE | dwMemory)
-    ddsd.dwWidth = g_dwWidth
-    ddsd.dwHeight = g_dwHeight
-    hr, g_pddsBackBuffer = g_pDD4.CreateSurface(ddsd, None)
-    if FAILED(hr):
-        return hr
-
-    # The depth/stencil surface: "creating and attaching a depth/stencil surface".
-    ZeroMemory(g_ddpfZBuffer, sizeof(DDPIXELFORMAT))
-    hr = g_pD3D.EnumZBufferFormats(g_guidDevice, EnumZBufferCallback, g_ddpfZBuffer)
-    if FAILED(hr):
-        return hr
-    if g_ddpfZBuffer.dwSize != sizeof(DDPIXELFORMAT):
-        return D3DERR_STENCILBUFFER_NOTPRESENT   # no format with enough stencil bits
-
-    D3DUtil_InitSurfaceDesc(ddsd, DDSD_CAPS | DDSD_WIDTH | DDSD_HEIGHT | DDSD_PIXELFORMAT,
-                            DDSCAPS_ZBUFFER | dwMemory)
-    ddsd.dwWidth = g_dwWidth
-    ddsd.dwHeight = g_dwHeight
-    CopyMemory(ddsd.ddpfPixelFormat, g_ddpfZBuffer, sizeof(DDPIXELFORMAT))
-    hr, g_pddsZBuffer = g_pDD4.CreateSurface(ddsd, None)
-    if FAILED(hr):
-        return hr
-    hr = g_pddsBackBuffer.AddAttachedSurface(g_pddsZBuffer)
-    if FAILED(hr):
-        return hr
-
-    hr, g_pd3dDevice = g_pD3D.CreateDevice(g_guidDevice, g_pddsBackBuffer, None)
-    if FAILED(hr):
-        return hr
-
-    hr, g_pvViewport = g_pD3D.CreateViewport(None)
-    if FAILED(hr):
-        return hr
-    hr = g_pd3dDevice.AddViewport(g_pvViewport)
-    if FAILED(hr):
-        return hr
-    vp = D3DVIEWPORT2()
-    D3DUtil_InitViewport(vp, g_dwWidth, g_dwHeight)
-    hr = g_pvViewport.SetViewport2(vp)
-    if FAILED(hr):
-        return hr
-    return g_pd3dDevice.SetCurrentViewport(g_pvViewport)
+    hr, g_pddsBackBuffer, g_pddsZBuffer, g_pd3dDevice, g_pvViewport = D3DFrame_CreateStencilDevice(
+        g_pDD4, g_pD3D, g_guidDevice, g_bHardware, g_dwWidth, g_dwHeight, STENCIL_BITS_NEEDED, g_ddpfZBuffer)
+    return hr
 
 
 def InitDeviceObjects():

@@ -15,9 +15,102 @@ it does).
 import ctypes
 import math
 
-from d3demu import D3DLIGHT2, D3DMATERIAL, D3DMATRIX, D3DVECTOR, D3DVIEWPORT2, sizeof
+from d3demu import *  # noqa: F401,F403
 
 TRUE, FALSE = 1, 0
+
+
+# ------------------------------------------------------------------ the framework's device
+def D3DFrame_CreateWindowedDirectDraw():
+    """DirectDraw 4 for a windowed sample: the primary surface with a clipper for the
+    window (hwnd None: there is no window). Returns (hr, pDD4, pddsPrimary)."""
+    hr, pDD = DirectDrawCreate(None, None)
+    if FAILED(hr):
+        return hr, None, None
+    hr, pDD4 = pDD.QueryInterface(IID_IDirectDraw4)
+    pDD.Release()
+    if FAILED(hr):
+        return hr, None, None
+    hr = pDD4.SetCooperativeLevel(None, DDSCL_NORMAL)
+    if FAILED(hr):
+        return hr, pDD4, None
+    ddsd = DDSURFACEDESC2()
+    D3DUtil_InitSurfaceDesc(ddsd, DDSD_CAPS, DDSCAPS_PRIMARYSURFACE)
+    hr, pddsPrimary = pDD4.CreateSurface(ddsd, None)
+    if FAILED(hr):
+        return hr, pDD4, None
+    hr, pcClipper = pDD4.CreateClipper(0, None)
+    if FAILED(hr):
+        return hr, pDD4, pddsPrimary
+    pcClipper.SetHWnd(0, None)
+    hr = pddsPrimary.SetClipper(pcClipper)
+    pcClipper.Release()
+    return hr, pDD4, pddsPrimary
+
+
+def D3DFrame_CreateStencilDevice(pDD4, pD3D, guidDevice, bHardware, dwWidth, dwHeight, dwStencilBits,
+                                 ddpfZBuffer):
+    """What the SDK's D3DFrame framework did for its samples when asked for a stencil
+    buffer: the render target, an offscreen surface the 3D device can draw into; the
+    depth/stencil surface in the first format EnumZBufferFormats offers with at least
+    dwStencilBits stencil bits (copied into ddpfZBuffer), attached to the target (the
+    seed's "creating and attaching a depth/stencil surface"); the device on the target,
+    and a viewport covering it, made current.
+
+    Returns (hr, pddsBackBuffer, pddsZBuffer, pd3dDevice, pvViewport)."""
+    failed = (None, None, None, None)
+    dwMemory = DDSCAPS_VIDEOMEMORY if bHardware else DDSCAPS_SYSTEMMEMORY
+
+    ddsd = DDSURFACEDESC2()
+    D3DUtil_InitSurfaceDesc(ddsd, DDSD_CAPS | DDSD_WIDTH | DDSD_HEIGHT,
+                            DDSCAPS_OFFSCREENPLAIN | DDSCAPS_3DDEVICE | dwMemory)
+    ddsd.dwWidth = dwWidth
+    ddsd.dwHeight = dwHeight
+    hr, pddsBackBuffer = pDD4.CreateSurface(ddsd, None)
+    if FAILED(hr):
+        return (hr,) + failed
+
+    def EnumZBufferCallback(pddpf, pddpfDesired):
+        if pddpf.dwFlags & DDPF_STENCILBUFFER and pddpf.dwStencilBitDepth >= dwStencilBits:
+            CopyMemory(pddpfDesired, pddpf, sizeof(DDPIXELFORMAT))
+            return D3DENUMRET_CANCEL
+        return D3DENUMRET_OK
+
+    ZeroMemory(ddpfZBuffer, sizeof(DDPIXELFORMAT))
+    hr = pD3D.EnumZBufferFormats(guidDevice, EnumZBufferCallback, ddpfZBuffer)
+    if FAILED(hr):
+        return (hr,) + failed
+    if ddpfZBuffer.dwSize != sizeof(DDPIXELFORMAT):
+        return (D3DERR_STENCILBUFFER_NOTPRESENT,) + failed   # no format with enough stencil bits
+
+    D3DUtil_InitSurfaceDesc(ddsd, DDSD_CAPS | DDSD_WIDTH | DDSD_HEIGHT | DDSD_PIXELFORMAT,
+                            DDSCAPS_ZBUFFER | dwMemory)
+    ddsd.dwWidth = dwWidth
+    ddsd.dwHeight = dwHeight
+    CopyMemory(ddsd.ddpfPixelFormat, ddpfZBuffer, sizeof(DDPIXELFORMAT))
+    hr, pddsZBuffer = pDD4.CreateSurface(ddsd, None)
+    if FAILED(hr):
+        return (hr,) + failed
+    hr = pddsBackBuffer.AddAttachedSurface(pddsZBuffer)
+    if FAILED(hr):
+        return (hr,) + failed
+
+    hr, pd3dDevice = pD3D.CreateDevice(guidDevice, pddsBackBuffer, None)
+    if FAILED(hr):
+        return (hr,) + failed
+
+    hr, pvViewport = pD3D.CreateViewport(None)
+    if FAILED(hr):
+        return (hr,) + failed
+    hr = pd3dDevice.AddViewport(pvViewport)
+    if FAILED(hr):
+        return (hr,) + failed
+    vp = D3DVIEWPORT2()
+    D3DUtil_InitViewport(vp, dwWidth, dwHeight)
+    hr = pvViewport.SetViewport2(vp)
+    if SUCCEEDED(hr):
+        hr = pd3dDevice.SetCurrentViewport(pvViewport)
+    return hr, pddsBackBuffer, pddsZBuffer, pd3dDevice, pvViewport
 
 
 def ZeroMemory(dest, length):
