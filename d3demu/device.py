@@ -14,7 +14,6 @@ import numpy as np
 
 from core import pipeline
 from core import state as S
-from core.framebuffer import Framebuffer
 from core.state import PipelineState
 
 from . import constants as K
@@ -22,6 +21,7 @@ from . import draw as D
 from . import guids as G
 from . import hresults as E
 from . import lighting
+from . import present
 from . import renderstates as R
 from .caps import fill_device_desc
 from .com import Unknown
@@ -34,6 +34,7 @@ from .vertices import PRIMITIVE_TYPES, as_bytes, decode, decode_strided, layout
 _SHARED_FOG_STATES = {K.D3DLIGHTSTATE_FOGSTART: K.D3DRENDERSTATE_FOGTABLESTART,
                       K.D3DLIGHTSTATE_FOGEND: K.D3DRENDERSTATE_FOGTABLEEND,
                       K.D3DLIGHTSTATE_FOGDENSITY: K.D3DRENDERSTATE_FOGTABLEDENSITY}
+_PRIMITIVE_NAMES = {v: k[6:] for k, v in vars(K).items() if k.startswith("D3DPT_") and isinstance(v, int)}
 TRANSFORM_STATES = (K.D3DTRANSFORMSTATE_WORLD, K.D3DTRANSFORMSTATE_VIEW, K.D3DTRANSFORMSTATE_PROJECTION)
 MAX_VERTICES = 1 << 24
 
@@ -85,6 +86,7 @@ class Device3(Unknown):
         self.textures = [None] * 8
         self.stage_states = [dict() for _ in range(8)]
         self.ps = PipelineState()
+        present.start_steps(lambda: self.framebuffer()[0].stencil_values())
 
     def interfaces(self):
         return {G.IID_IUnknown: lambda: self, G.IID_IDirect3DDevice3: lambda: self}
@@ -259,11 +261,7 @@ class Device3(Unknown):
     # -- drawing --------------------------------------------------------------------------
     def framebuffer(self):
         """Core's view of the render target and its current Z surface."""
-        t = self.target
-        z = t.z_buffer()
-        if z is None:
-            return Framebuffer.over(t.plane, None, None, alpha_bits=t.alpha_bits), None
-        return Framebuffer.over(t.plane, z.plane, z.z.core, alpha_bits=t.alpha_bits), z
+        return self.target.framebuffer()
 
     def _check_draw(self, ptype, fvf):
         if not self.in_scene:
@@ -287,7 +285,7 @@ class Device3(Unknown):
         verts = self._vertices(lay, vertices, count)
         if verts is None:
             return E.DDERR_INVALIDPARAMS
-        return self._draw(ptype, verts, np.arange(count, dtype=np.int64), flags)
+        return self._draw(ptype, verts, np.arange(count, dtype=np.int64), flags, "DrawPrimitive")
 
     def DrawIndexedPrimitive(self, ptype, fvf, vertices, nverts, indices, nindices, flags=0):
         hr, lay = self._check_draw(ptype, fvf)
@@ -297,7 +295,7 @@ class Device3(Unknown):
         idx = _indices(indices, nindices, nverts)
         if verts is None or idx is None:
             return E.DDERR_INVALIDPARAMS
-        return self._draw(ptype, verts, idx, flags)
+        return self._draw(ptype, verts, idx, flags, "DrawIndexedPrimitive")
 
     def DrawPrimitiveStrided(self, ptype, fvf, data, count, flags=0):
         hr, lay = self._check_draw(ptype, fvf)
@@ -306,7 +304,7 @@ class Device3(Unknown):
         verts = _strided(lay, data, count)
         if verts is None:
             return E.DDERR_INVALIDPARAMS
-        return self._draw(ptype, verts, np.arange(count, dtype=np.int64), flags)
+        return self._draw(ptype, verts, np.arange(count, dtype=np.int64), flags, "DrawPrimitiveStrided")
 
     def DrawIndexedPrimitiveStrided(self, ptype, fvf, data, nverts, indices, nindices, flags=0):
         hr, lay = self._check_draw(ptype, fvf)
@@ -316,7 +314,7 @@ class Device3(Unknown):
         idx = _indices(indices, nindices, nverts)
         if verts is None or idx is None:
             return E.DDERR_INVALIDPARAMS
-        return self._draw(ptype, verts, idx, flags)
+        return self._draw(ptype, verts, idx, flags, "DrawIndexedPrimitiveStrided")
 
     @staticmethod
     def _vertices(lay, memory, count):
@@ -326,7 +324,7 @@ class Device3(Unknown):
             return None
         return decode(lay, raw, count)
 
-    def _draw(self, ptype, verts, idx, flags):
+    def _draw(self, ptype, verts, idx, flags, call):
         if len(idx) == 0:
             return E.D3D_OK
         fb, _ = self.framebuffer()
@@ -353,6 +351,9 @@ class Device3(Unknown):
         fill = {K.D3DFILL_POINT: "point", K.D3DFILL_WIREFRAME: "wireframe"}.get(
             self.rs[K.D3DRENDERSTATE_FILLMODE], "solid")
         D.draw(fb, ps, ptype, np.ascontiguousarray(clip), attrs, idx, fill, dropped)
+        if present.recording_steps():
+            present.record_step(f"{call}({_PRIMITIVE_NAMES.get(ptype, ptype)})", R.describe_stencil(self.rs),
+                                fb.stencil_values())
         return E.D3D_OK
 
     def _light(self, verts, world, view, flags):
@@ -394,3 +395,7 @@ class Device3(Unknown):
             # Every stencil bit is cleared, whatever STENCILWRITEMASK says (as Wine does).
             pipeline.clear(fb, fb.colors[0], r, rgba=rgba, color_write=15, depth=depth, stencil=sval,
                            stencil_write_mask=-1)
+        if depth is not None and zs is not None:
+            zs.cleared_depth = int(np.rint(min(max(depth, 0.0), 1.0) * zs.z.core.depth_max))
+        if present.recording_steps():
+            present.record_step("Clear2", R.describe_stencil(self.rs), fb.stencil_values())

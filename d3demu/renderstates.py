@@ -143,6 +143,20 @@ class RenderStates:
         return self.valid.get(state, 0)
 
 
+_CMP_NAMES = {v: k[7:] for k, v in vars(K).items() if k.startswith("D3DCMP_") and isinstance(v, int)}
+_OP_NAMES = {v: k[13:] for k, v in vars(K).items() if k.startswith("D3DSTENCILOP_") and isinstance(v, int)}
+
+
+def describe_stencil(rs):
+    """The stencil render states in a few words, for the step log (GLEMU_STEPS)."""
+    on = "on" if rs[K.D3DRENDERSTATE_STENCILENABLE] else "off"
+    ops = "/".join(_OP_NAMES.get(rs[s], str(rs[s])) for s in (
+        K.D3DRENDERSTATE_STENCILFAIL, K.D3DRENDERSTATE_STENCILZFAIL, K.D3DRENDERSTATE_STENCILPASS))
+    return (f"stencil {on} func={_CMP_NAMES.get(rs[K.D3DRENDERSTATE_STENCILFUNC], '?')} "
+            f"ref={rs[K.D3DRENDERSTATE_STENCILREF]} mask=0x{rs[K.D3DRENDERSTATE_STENCILMASK]:X} "
+            f"wmask=0x{rs[K.D3DRENDERSTATE_STENCILWRITEMASK]:X} ops={ops}")
+
+
 def _signed(v):
     return v - (1 << 32) if v & 0x80000000 else v
 

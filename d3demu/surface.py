@@ -11,6 +11,8 @@ import ctypes
 
 import numpy as np
 
+from core.framebuffer import Framebuffer
+
 from . import constants as K
 from . import guids as G
 from . import hresults as E
@@ -59,6 +61,7 @@ class Surface(Unknown):
         self.parent = None      # the surface this one is attached to
         self.locked = None      # (rect, memory, readonly) while locked
         self.texture = None     # its IDirect3DTexture2 face, made on demand
+        self.cleared_depth = None   # a Z surface: the depth word part its last clear wrote
 
     # -- what the device reads ------------------------------------------------------------
     @property
@@ -71,6 +74,27 @@ class Surface(Unknown):
             if s.caps & K.DDSCAPS_ZBUFFER:
                 return s
         return None
+
+    def stencil_values(self):
+        """A Z surface's stencil as integers (h, w); zeros without stencil bits."""
+        f = self.z.core
+        if not f.stencil_bits:
+            return np.zeros(self.plane.shape, np.uint32)
+        return ((self.plane >> f.stencil_shift) & f.stencil_max).astype(np.uint32)
+
+    def framebuffer(self, color=None):
+        """Core's view of this colour surface (or of `color`, a plane of its size) and its
+        attached Z surface: (Framebuffer, Z surface or None)."""
+        color = self.plane if color is None else color
+        z = self.z_buffer()
+        if z is None:
+            return Framebuffer.over(color, None, None, alpha_bits=self.alpha_bits), None
+        return Framebuffer.over(color, z.plane, z.z.core, alpha_bits=self.alpha_bits), z
+
+    def _present(self, picture, drawn):
+        """Capture a presented picture; `drawn` is the surface the device drew it into."""
+        fb, z = drawn.framebuffer() if drawn is not None and drawn.rgb is not None else (None, None)
+        present.capture(picture, fb, getattr(z, "cleared_depth", None))
 
     # -- IUnknown -------------------------------------------------------------------------
     def interfaces(self):
@@ -241,6 +265,8 @@ class Surface(Unknown):
         self.locked = None
         if self.z is None and not readonly:
             PF.rgb_unpack(words, self.rgb, self.plane)
+        elif not readonly and present.recording_steps():
+            present.record_step("Unlock", "the Z surface written through Lock", self.stencil_values())
         return E.DD_OK
 
     # -- blits and presenting -------------------------------------------------------------
@@ -263,6 +289,8 @@ class Surface(Unknown):
                     return E.DDERR_INVALIDPARAMS
                 # dwFillDepth is the word's depth bits (the Z mask's part), stencil kept at 0.
                 self.plane[y0:y1, x0:x1] = fx.dwFillDepth & self.z.z_mask
+                if present.recording_steps():
+                    present.record_step("Blt", "DDBLT_DEPTHFILL", self.stencil_values())
             else:
                 if self.z is not None:
                     return E.DDERR_INVALIDPARAMS
@@ -286,7 +314,7 @@ class Surface(Unknown):
         else:
             return E.DDERR_INVALIDPARAMS
         if self.caps & K.DDSCAPS_PRIMARYSURFACE and x1 > x0 and y1 > y0:
-            present.capture(self.plane[y0:y1, x0:x1])
+            self._present(self.plane[y0:y1, x0:x1], src)
         return E.DD_OK
 
     def _clip_to_surface(self, dest, src, src_rect):
@@ -341,5 +369,7 @@ class Surface(Unknown):
         for s, p in zip(chain, planes[1:] + planes[:1]):
             s.plane = p
         if self.caps & K.DDSCAPS_PRIMARYSURFACE:
-            present.capture(self.plane)
+            # The planes of the picture: those of the back buffer's Z surface, drawn with it.
+            fb, z = chain[1].framebuffer(self.plane)
+            present.capture(self.plane, fb, getattr(z, "cleared_depth", None))
         return E.DD_OK

@@ -12,6 +12,12 @@ from . import enums as E
 from .errors import GLError, raise_errors
 
 
+# The calls after which GLEMU_STEPS records the stencil plane: those that can change it
+# (a glBegin/glEnd batch ends at glEnd; a display list counts as one step).
+STEP_CALLS = frozenset(("glEnd", "glDrawArrays", "glDrawElements", "glClear", "glDrawPixels",
+                        "glCopyPixels", "glCallList", "glCallLists", "glBitmap"))
+
+
 class Fail(Exception):
     """Raised inside a gl* function to report a GL error."""
 
@@ -67,7 +73,10 @@ def gl_call(kind="state", in_begin=False, immediate=False):
             elif kind == "read":
                 st.flush()
             try:
-                return fn(st, *args)
+                result = fn(st, *args)
+                if st.steps is not None and name in STEP_CALLS and not st.replaying:
+                    st.record_step(name)
+                return result
             except Fail as f:
                 record_error(st, f.code, name, args)
             except MemoryError:

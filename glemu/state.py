@@ -138,6 +138,7 @@ class GLState:
         self.list_ops = None         # the calls recorded so far
         self.list_base = 0
         self.replaying = 0           # > 0 while a list runs: nothing is recorded then
+        self.steps = None            # a core.steps.StepRecorder while GLEMU_STEPS records
         # glRenderMode; the feedback buffer (glemu/feedback.py owns it).
         self.render_mode = E.GL_RENDER
         self.feedback = None
@@ -333,6 +334,21 @@ class GLState:
         if self._pending_vertices >= MAX_PENDING_VERTICES:
             self.flush()
 
+    def stencil_description(self):
+        """The stencil state in a few words, for the step log (GLEMU_STEPS)."""
+        def name(v):
+            return _ENUM_NAMES.get(v, hex(v))
+        on = "on" if self.enabled[E.GL_STENCIL_TEST] else "off"
+        return (f"stencil {on} func={name(self.stencil_func)} ref={self.stencil_ref} "
+                f"mask=0x{self.stencil_value_mask & 0xFFFFFFFF:X} wmask=0x{self.stencil_write_mask & 0xFFFFFFFF:X} "
+                f"ops={name(self.stencil_fail)}/{name(self.stencil_zfail)}/{name(self.stencil_zpass)}")
+
+    def record_step(self, call):
+        """After a call that can change the stencil: draw what is pending, then record."""
+        self.flush()
+        fb = self.ctx.fb
+        self.steps.record(call, self.stencil_description(), fb.stencil_values()[::-1])
+
     def flush(self):
         if not self._pending:
             return
@@ -419,6 +435,11 @@ class GLState:
 
 
 _IDENTITY = np.eye(4)
+
+
+_ENUM_NAMES = {getattr(E, n): n[3:] for n in (
+    "GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER", "GL_NOTEQUAL", "GL_GEQUAL", "GL_ALWAYS",
+    "GL_KEEP", "GL_ZERO", "GL_REPLACE", "GL_INCR", "GL_DECR", "GL_INVERT", "GL_INCR_WRAP", "GL_DECR_WRAP")}
 
 
 def _edge_masks(batches):

@@ -4,6 +4,9 @@ import os
 import sys
 from dataclasses import dataclass, field
 
+from core.planes import parse_planes
+from core.steps import StepRecorder
+
 from .. import context as _context
 from .capture import _report
 from .events import _deliver, _parse_event
@@ -49,6 +52,8 @@ class _Config:
     tick_ms: int
     max_ticks: int
     quiet: bool
+    planes: tuple = ()
+    steps: int = 0          # record the stencil after each draw of this frame (1: the first)
 
 
 def _resolve_config():
@@ -72,8 +77,11 @@ def _resolve_config():
         if output.strip().lower() in ("", "none"):
             output = None
     quiet = _setting("quiet", "GLEMU_QUIET", lambda s: s not in ("0", "no", "false"), False)
+    planes = parse_planes(_setting("planes", "GLEMU_PLANES", str, None))
+    steps = _setting("steps", "GLEMU_STEPS", int, 0)
     return _Config(int(frames), events, output, int(_setting("tick_ms", "GLEMU_TICK_MS", int, 16)),
-                   int(_setting("max_ticks", "GLEMU_MAX_TICKS", int, 10000)), bool(quiet))
+                   int(_setting("max_ticks", "GLEMU_MAX_TICKS", int, 10000)), bool(quiet),
+                   planes, int(steps))
 
 
 def _default_stem():
@@ -93,6 +101,12 @@ def glutMainLoop():
     st.stop_reason = None
     st.event_mark = 0
     st.in_main_loop = True
+    if st.cfg.steps > 0 and st.cfg.output is not None:
+        # One recorder for the wanted frame, shared by every window's context.
+        shown = [win for win in st.windows if win is not None]
+        recorder = StepRecorder(shown[0].ctx.fb.stencil_values()[::-1])
+        for win in shown:
+            win.ctx.state.steps = recorder
     try:
         _run_loop(st)
     except _StopLoop as stop:

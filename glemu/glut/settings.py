@@ -9,9 +9,11 @@ def configure_headless(**settings):
 
     frames: int, keys: list of event tokens (str) or bytes (one key press per byte),
     output: PNG path pattern or None (write nothing), tick_ms: int, max_ticks: int,
-    screen: (width, height), quiet: bool.
+    screen: (width, height), quiet: bool, planes: "stencil,depth" or a list of those words
+    (the planes written beside each frame), steps: int (record the stencil after each draw
+    of this frame, 1 the first; 0 off).
     """
-    allowed = {"frames", "keys", "output", "tick_ms", "max_ticks", "screen", "quiet"}
+    allowed = {"frames", "keys", "output", "tick_ms", "max_ticks", "screen", "quiet", "planes", "steps"}
     unknown = set(settings) - allowed
     if unknown:
         raise TypeError(f"unknown headless settings: {sorted(unknown)}")
