@@ -22,7 +22,7 @@ REPO = SAMPLES.parent
 def fresh_present(monkeypatch, tmp_path):
     """Every DX6 sample test starts with no captured frames, writes no PNG unless asked,
     and runs in a temporary directory (default outputs land there)."""
-    for name in ("GLEMU_FRAMES", "GLEMU_OUTPUT", "GLEMU_QUIET"):
+    for name in ("GLEMU_FRAMES", "GLEMU_OUTPUT", "GLEMU_QUIET", "GLEMU_PLANES", "GLEMU_STEPS"):
         monkeypatch.delenv(name, raising=False)
     monkeypatch.chdir(tmp_path)
     monkeypatch.syspath_prepend(str(SAMPLES))   # the samples import d3dutil
