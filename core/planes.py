@@ -9,6 +9,8 @@ import sys
 
 import numpy as np
 
+from .frames import write_png
+
 # Distinct colours for stencil values 1..255 (0 is black): hues spaced by the golden
 # angle, so neighbouring values never look alike, at three brightness levels.
 _GOLDEN = 0.6180339887498949
@@ -72,7 +74,6 @@ def write_planes(frame_png, which, stencil=None, depth=None, depth_max=0, cleare
                  prefix="glemu"):
     """Beside frame_png (`out/x.png`): `out/x_stencil.png` + `.npy`, `out/x_depth.png` + `.npy`
     for the planes named in `which` that exist. The stencil legend goes to stderr."""
-    from .frames import write_png
     root, _ = os.path.splitext(frame_png)
     written = []
     if "stencil" in which and stencil is not None:

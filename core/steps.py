@@ -60,7 +60,7 @@ class StepRecorder:
         return root + "_steps.png"
 
     def _contact_sheet(self, path):
-        from PIL import Image, ImageDraw
+        from PIL import Image, ImageDraw    # Pillow only when a sheet is written
         if not self.planes:
             return
         # Large planes are shown at a fraction of their size (every n-th pixel).
