@@ -14,7 +14,7 @@ halfway vector between L and the unit vector to the eye (a local viewer), att =
 1 / (a0 + a1 d + a2 d^2) within dvRange (0 beyond it), and a spot's factor is 1 inside
 theta / 2, 0 outside phi / 2, and ((cos a - cos(phi/2)) / (cos(theta/2) - cos(phi/2)))^falloff
 between. With COLORVERTEX on, a vertex diffuse colour stands in for the material's
-diffuse and ambient, and a vertex specular colour for its specular.
+diffuse, and a vertex specular colour for its specular.
 """
 import numpy as np
 
@@ -47,8 +47,10 @@ def light_vertices(world_pos, world_normal, eye, material, lights, ambient, vert
     dif_m = np.tile(m_dif, (n, 1))
     amb_m = np.tile(m_amb, (n, 1))
     spec_m = np.tile(m_spec, (n, 1))
+    # COLORVERTEX: the vertex colours stand in for the material's diffuse and specular
+    # (wined3d's material sources COLOR1 and COLOR2); ambient and emissive stay the material's.
     if color_vertex and verts.has_diffuse:
-        dif_m = amb_m = verts.diffuse
+        dif_m = verts.diffuse
     if color_vertex and verts.has_specular:
         spec_m = verts.specular
     N = _unit(world_normal)

@@ -96,3 +96,23 @@ def test_add_light_rules():
     assert s.vp.DeleteLight(lt) == D3D_OK
     assert s.vp.DeleteLight(lt) == D3DERR_LIGHTNOTINTHISVIEWPORT
     assert s.vp.AddLight(None) == DDERR_INVALIDPARAMS
+
+
+def test_colorvertex_takes_the_vertex_diffuse_but_not_the_ambient():
+    """With D3DFVF_DIFFUSE in the vertex and COLORVERTEX on (the default), the vertex
+    colour is the diffuse material; the material's ambient still answers AMBIENT."""
+    s = Setup(8, 4)
+    _, h = material(s, diffuse=(1, 1, 1, 1), ambient=(0, 0, 1, 1))
+    s.dev.SetLightState(D3DLIGHTSTATE_MATERIAL, h)
+    s.dev.SetLightState(D3DLIGHTSTATE_AMBIENT, 0x00FFFFFF)
+    light(s, D3DLIGHT_DIRECTIONAL, direction=(0, 0, 1))
+    verts = np.zeros(4, [("xyz", "<f4", 3), ("n", "<f4", 3), ("color", "<u4")])
+    verts["xyz"] = QUAD
+    verts["n"] = (0, 0, -1)
+    verts["color"] = 0xFFFF0000
+    s.clear()
+    s.state(CULLMODE=D3DCULL_NONE)
+    s.dev.BeginScene()
+    assert s.dev.DrawPrimitive(D3DPT_TRIANGLESTRIP, D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_DIFFUSE, verts, 4, 0) == D3D_OK
+    s.dev.EndScene()
+    assert (s.color() == 0xFF00FF).all()        # red from the light on the vertex colour, blue ambient
