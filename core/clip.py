@@ -5,7 +5,12 @@ rasterizers already restrict fragments to the viewport rectangle, so clipping x/
 would only move edges (an interpolated vertex snaps to a slightly different subpixel
 position) without changing what is drawn. G keeps window coordinates inside +-2^21
 pixels, which bounds the fixed-point edge products below 2^62. z is clipped exactly
-(near and far planes), as the specification requires.
+(near and far planes), as the specification requires, unless depth clamping is on
+(ARB_depth_clamp): then the near and far planes are dropped and the near plane's slot
+holds w >= W_MIN instead, so the divide stays finite for primitives that cross the eye
+plane (w = 0). Every kernel clamps window depth to the depth range anyway. The near
+plane's coefficient zmin that the kernels pass around (near_far_zmin) is NaN under depth
+clamp.
 
 Array copies are written as loops throughout core: Numba compiles slice assignment
 through its general broadcasting code, which cost seconds of cold start per function.
@@ -44,6 +49,24 @@ def load_vertex(dst, row, clip, attrs, idx):
         dst[row, 4 + c] = attrs[idx, c]
 
 
+# The w plane under depth clamp. The guard band already confines a clipped primitive to
+# |x|, |y| <= G w, which keeps w > 0 except at the eye point itself (x = y = w = 0): W_MIN
+# only has to exclude that point. The visible points it cuts (|x|, |y| <= w < W_MIN) lie
+# within W_MIN of the eye (clip units: eye-space units for glFrustum), where a surface is
+# seen edge-on; 1e-9 keeps the cut vertices' x/w to about 1e-7 relative for w up to 1e2.
+W_MIN = 1e-9
+DEPTH_CLAMPED = np.nan
+
+
+@njit(cache=True)
+def near_far_zmin(ist, fst):
+    """The near plane's zmin for plane_distance_user: F_Z_CLIP_MIN, or NaN (DEPTH_CLAMPED)
+    when depth clamping drops the near and far planes."""
+    if ist[S.I_DEPTH_CLAMP] != 0:
+        return np.nan
+    return fst[S.F_Z_CLIP_MIN]
+
+
 NO_USER_PLANES = np.zeros((0, 4))
 N_FIXED_PLANES = 6
 ALL_PLANES = (1 << (N_FIXED_PLANES + S.MAX_USER_PLANES)) - 1
@@ -70,11 +93,16 @@ def user_planes(ist, fst):
 @njit(cache=True)
 def plane_distance_user(v, p, gx, gy, zmin, up):
     """Signed distance of homogeneous vertex v to clip plane p; >= 0 is inside. Planes 0..5
-    are the view volume's (x and y at the guard band), 6.. the rows of up (user planes)."""
+    are the view volume's (x and y at the guard band), 6.. the rows of up (user planes).
+    zmin NaN (depth clamp): plane 0 is w >= W_MIN and plane 1 is absent (always inside)."""
     x, y, z, w = v[0], v[1], v[2], v[3]
     if p == 0:
+        if zmin != zmin:
+            return w - W_MIN
         return z - zmin * w
     if p == 1:
+        if zmin != zmin:
+            return 1.0
         return w - z
     if p == 2:
         return gx * w + x
@@ -141,9 +169,16 @@ def clip_polygon_user(poly, nv, tmp, gx, gy, zmin, codes_or, up):
                     ii, oo, di, do = a, b, da, db
                 else:
                     ii, oo, di, do = b, a, db, da
+                if p == 0 and zmin != zmin and -do < di:
+                    # Depth clamp's w plane, the outside vertex the nearer: from it towards the
+                    # inside one, or t would round to 1 and bring back its w <= 0 (a vertex at
+                    # the eye). Still one order per edge, so shared edges stay watertight.
+                    ii, oo, di, do = oo, ii, do, di
                 t = di / (di - do)
                 for c in range(ncomp):
                     tmp[out, c] = poly[ii, c] + t * (poly[oo, c] - poly[ii, c])
+                if p == 0 and zmin != zmin and not tmp[out, 3] > 0.0:
+                    tmp[out, 3] = W_MIN     # rounding on huge w: finite at least
                 out += 1
         nv = out
         for v in range(nv):

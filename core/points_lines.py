@@ -32,8 +32,8 @@ import numpy as np
 from numba import njit
 
 from . import state as S
-from .clip import (NO_USER_PLANES, N_FIXED_PLANES, guard_band, load_vertex, outcode_user, plane_distance_user,
-                   to_window, user_planes)
+from .clip import (NO_USER_PLANES, N_FIXED_PLANES, W_MIN, guard_band, load_vertex, outcode_user, plane_distance_user,
+                   near_far_zmin, to_window, user_planes)
 from .fragment import quantise_depth, shade_fragment
 from .texture import texture_fog_fragment
 
@@ -55,7 +55,7 @@ def draw_points(clip, attrs, idx, ist, fst, color, ds, tex, tex_levels):
     k = attrs.shape[1]
     cen = fst[S.F_PIXEL_CENTER]
     size = max(1, int(math.floor(fst[S.F_POINT_SIZE] + 0.5)))
-    zmin = fst[S.F_Z_CLIP_MIN]
+    zmin = near_far_zmin(ist, fst)
     rx0, ry0, rx1, ry1 = ist[S.I_RECT_X0], ist[S.I_RECT_Y0], ist[S.I_RECT_X1], ist[S.I_RECT_Y1]
     units = fst[S.F_OFFSET_UNITS] if ist[S.I_OFFSET_POINT] else 0.0
     dbits = ist[S.I_DEPTH_BITS]
@@ -186,7 +186,7 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
     cen = fst[S.F_PIXEL_CENTER]
     width = max(1, int(math.floor(fst[S.F_LINE_WIDTH] + 0.5)))
     gx, gy = guard_band(fst)
-    zmin = fst[S.F_Z_CLIP_MIN]
+    zmin = near_far_zmin(ist, fst)
     flat = ist[S.I_FLAT] != 0
     rx0, ry0, rx1, ry1 = ist[S.I_RECT_X0], ist[S.I_RECT_Y0], ist[S.I_RECT_X1], ist[S.I_RECT_Y1]
     up = user_planes(ist, fst)
@@ -230,6 +230,12 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
         for c in range(ncomp):
             pa[c] = va[c] + t0 * (vb[c] - va[c])
             pb[c] = va[c] + t1 * (vb[c] - va[c])
+        if zmin != zmin:
+            # Depth clamp's w plane (clip.W_MIN): rounding on huge w must not bring back w <= 0.
+            if not pa[3] > 0.0:
+                pa[3] = W_MIN
+            if not pb[3] > 0.0:
+                pb[3] = W_MIN
         xa, ya, za, wa = to_window(pa, fst)
         xb, yb, zb, wb = to_window(pb, fst)
         if rhw_col >= 0:

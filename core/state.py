@@ -21,6 +21,9 @@ STENCIL_BACK = 7
 for _ in range(STENCIL_BACK):
     next(_i)
 I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE = next(_i), next(_i), next(_i)
+# Depth clamp (ARB_depth_clamp): no near/far clipping, fragment depth clamped to the
+# depth range (clip.near_far_zmin).
+I_DEPTH_CLAMP = next(_i)
 I_BLEND, I_BLEND_SRC_RGB, I_BLEND_DST_RGB, I_BLEND_SRC_A, I_BLEND_DST_A = (next(_i) for _ in range(5))
 I_COLOR_WRITE = next(_i)            # WRITE_R | WRITE_G | WRITE_B | WRITE_A
 I_CULL = next(_i)                   # codes.CULL_*

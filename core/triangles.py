@@ -21,7 +21,7 @@ from numba import njit, prange
 from . import codes as C
 from . import state as S
 from .clip import (ALL_PLANES, MAX_CLIP_VERTS, clip_polygon_user, guard_band, load_vertex, outcode_user,
-                   to_window, user_planes)
+                   near_far_zmin, to_window, user_planes)
 from .fragment import color_update, quantise_depth, shade_fragment
 from .span import depth_stencil_span, face_params
 from .texture import texture_fog_fragment
@@ -50,6 +50,17 @@ def _plane(q, v0, v1, v2, x0, y0, x1, y1, x2, y2, inv_det, cen, out, base):
     out[base + 3 * q + 2] = pdy
 
 
+# Pixels beyond the raster rectangle from which a plane's origin moves to a nearer vertex.
+FAR_PLANE_ORIGIN = 4096.0
+
+
+@njit(cache=True)
+def _outside(win, v, rx0, ry0, rx1, ry1):
+    """How far (pixels, max norm) window vertex v lies outside the raster rectangle."""
+    x, y = win[v, 0], win[v, 1]
+    return max(max(rx0 - x, x - rx1), max(ry0 - y, y - ry1), 0.0)
+
+
 @njit(cache=True)
 def setup_triangles(clip, attrs, tris, prov, ist, fst):
     """Clip, project, snap, cull and build plane equations. Returns (tri_i, tri_f, count)."""
@@ -64,7 +75,7 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
     one = float(1 << sub)
     cen = fst[S.F_PIXEL_CENTER]
     gx, gy = guard_band(fst)
-    zmin = fst[S.F_Z_CLIP_MIN]
+    zmin = near_far_zmin(ist, fst)
     up = user_planes(ist, fst)
     flat = ist[S.I_FLAT] != 0
     smooth_from = ist[S.I_SMOOTH_FROM]
@@ -176,20 +187,34 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
             tri_i[count, T_X2] = fx[a2]
             tri_i[count, T_Y2] = fy[a2]
             tri_i[count, T_BACK] = 0 if front else 1
+            # Plane origin: planes are set up as offsets from their first vertex, so a first
+            # vertex far outside the raster rectangle (at the guard band, 10^6 pixels away, as
+            # a depth-clamped primitive crossing the eye plane gives) scales the gradients'
+            # rounding into hundreds of depth units where the triangle is seen. Then the
+            # vertex nearest the rectangle goes first (a rotation: the orientation stays).
+            p0, p1, p2 = a0, a1, a2
+            d0 = _outside(win, a0, rx0, ry0, rx1, ry1)
+            if d0 > FAR_PLANE_ORIGIN:
+                d1 = _outside(win, a1, rx0, ry0, rx1, ry1)
+                d2 = _outside(win, a2, rx0, ry0, rx1, ry1)
+                if d1 < d0 and d1 <= d2:
+                    p0, p1, p2 = a1, a2, a0
+                elif d2 < d0:
+                    p0, p1, p2 = a2, a0, a1
             # Planes from the unsnapped positions (as llvmpipe): snapping moves a vertex by up
             # to 1/512 pixel, which on a steep depth slope is hundreds of 24-bit units.
-            x0, y0 = win[a0, 0], win[a0, 1]
-            x1, y1 = win[a1, 0], win[a1, 1]
-            x2, y2 = win[a2, 0], win[a2, 1]
+            x0, y0 = win[p0, 0], win[p0, 1]
+            x1, y1 = win[p1, 0], win[p1, 1]
+            x2, y2 = win[p2, 0], win[p2, 1]
             det = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
             if det == 0.0:
-                x0, y0 = fx[a0] / one, fy[a0] / one
-                x1, y1 = fx[a1] / one, fy[a1] / one
-                x2, y2 = fx[a2] / one, fy[a2] / one
+                x0, y0 = fx[p0] / one, fy[p0] / one
+                x1, y1 = fx[p1] / one, fy[p1] / one
+                x2, y2 = fx[p2] / one, fy[p2] / one
                 det = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
             inv_det = 1.0 / det
             row = tri_f[count]
-            _plane(0, win[a0, 2], win[a1, 2], win[a2, 2], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
+            _plane(0, win[p0, 2], win[p1, 2], win[p2, 2], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
             if offset_on:
                 # Polygon offset: factor * max(|dz/dx|, |dz/dy|) + units * r (one depth unit).
                 mslope = max(abs(row[1]), abs(row[2]))
@@ -205,7 +230,7 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
             elif flat:
                 # Flat colours with smooth texture/fog coordinates: the flat value c is
                 # stored as the plane c/w, which the rasterizer's 1/w divides back out.
-                _plane(1, win[a0, 3], win[a1, 3], win[a2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
+                _plane(1, win[p0, 3], win[p1, 3], win[p2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
                 for a in range(k):
                     if a < smooth_from:
                         row[6 + 3 * a] = flat_attr[a] * row[3]
@@ -213,15 +238,15 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
                         row[8 + 3 * a] = flat_attr[a] * row[5]
                     else:
                         c = 4 + src[a]
-                        _plane(2 + a, poly[a0, c] * win[a0, 3], poly[a1, c] * win[a1, 3],
-                               poly[a2, c] * win[a2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
+                        _plane(2 + a, poly[p0, c] * win[p0, 3], poly[p1, c] * win[p1, 3],
+                               poly[p2, c] * win[p2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
             else:
                 # Perspective-correct attributes: interpolate a/w and 1/w linearly in the window.
-                _plane(1, win[a0, 3], win[a1, 3], win[a2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
+                _plane(1, win[p0, 3], win[p1, 3], win[p2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
                 for a in range(k):
                     c = 4 + src[a]
-                    _plane(2 + a, poly[a0, c] * win[a0, 3], poly[a1, c] * win[a1, 3],
-                           poly[a2, c] * win[a2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
+                    _plane(2 + a, poly[p0, c] * win[p0, 3], poly[p1, c] * win[p1, 3],
+                           poly[p2, c] * win[p2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
             count += 1
     return tri_i, tri_f, count
 

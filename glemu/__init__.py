@@ -3,7 +3,8 @@
 `from glemu import *` brings the gl*, glu* and glut* names, as PyOpenGL's
 `from OpenGL.GL import *` etc. would.
 """
-from .errors import GLError, set_raise_errors  # noqa: F401
+from .errors import GLError, GLerror, GLUError, GLUerror, set_raise_errors  # noqa: F401
 from .gl import *  # noqa: F401,F403
 from .glu import *  # noqa: F401,F403
 from .glut import *  # noqa: F401,F403
+from .glut import GLUTError, GLUTerror  # noqa: F401  (PyOpenGL's OpenGL.GLUT has them)

@@ -104,3 +104,18 @@ def recording(st, token, value):
         return False
     st.list_ops.append((token, value))
     return st.list_compiling[1] != E.GL_COMPILE_AND_EXECUTE
+
+
+def pad_vector(values, initial):
+    """A vector parameter given shorter than its size, completed as PyOpenGL programs expect.
+
+    PyOpenGL passes a short sequence (glLightfv(GL_LIGHT0, GL_AMBIENT, (0.7, 0.7, 0.7))) to
+    the C call as a pointer to its values, and Mesa reads the full size: the missing ones are
+    whatever memory follows. glemu takes them from `initial`, the parameter's initial value,
+    with one exception made by the callers: a colour's missing alpha is 1, as glColor3 gives
+    (so an RGB fog, texture environment or border colour is opaque, not the initial alpha 0).
+    An empty vector is still GL_INVALID_VALUE."""
+    values = [float(v) for v in values]
+    if not values:
+        raise Fail(E.GL_INVALID_VALUE)
+    return values + [float(v) for v in initial[len(values):]]

@@ -37,11 +37,13 @@ GROUPS = {
     E.GL_FOG_BIT: (("_fog",), (E.GL_FOG,)),
     E.GL_DEPTH_BUFFER_BIT: (("depth_func", "depth_write", "clear_depth"), (E.GL_DEPTH_TEST,)),
     E.GL_ACCUM_BUFFER_BIT: (("clear_accum",), ()),
-    E.GL_STENCIL_BUFFER_BIT: (("stencil_func", "stencil_ref", "stencil_value_mask", "stencil_fail",
-                               "stencil_zfail", "stencil_zpass", "stencil_write_mask", "clear_stencil"),
-                              (E.GL_STENCIL_TEST,)),
+    # Every face's state (Mesa restores the EXT back face from the GL 2.0 one; the spec
+    # saves it all), the active face and GL_STENCIL_TEST_TWO_SIDE_EXT (EXT_stencil_two_side).
+    E.GL_STENCIL_BUFFER_BIT: (("stencil_faces", "stencil_active_face", "clear_stencil"),
+                              (E.GL_STENCIL_TEST, E.GL_STENCIL_TEST_TWO_SIDE_EXT)),
     E.GL_VIEWPORT_BIT: (("viewport", "depth_range"), ()),
-    E.GL_TRANSFORM_BIT: (("matrix_mode", "clip_planes"), (E.GL_NORMALIZE, E.GL_RESCALE_NORMAL) + _CLIP_PLANES),
+    E.GL_TRANSFORM_BIT: (("matrix_mode", "clip_planes"),
+                         (E.GL_NORMALIZE, E.GL_RESCALE_NORMAL, E.GL_DEPTH_CLAMP) + _CLIP_PLANES),
     E.GL_ENABLE_BIT: (("enabled",), ()),
     E.GL_COLOR_BUFFER_BIT: (("clear_color", "color_mask", "alpha_func", "alpha_ref", "blend_src",
                              "blend_dst", "blend_color", "draw_buffer", "logic_op"),

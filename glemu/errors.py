@@ -36,3 +36,14 @@ class GLError(Exception):
         self.cArguments = tuple(args)
         name = ERROR_NAMES.get(err, hex(err))
         super().__init__(f"{call}{self.cArguments!r}: {name} (0x{err:04X})")
+
+
+# PyOpenGL's other spellings and error classes (OpenGL.error).
+GLerror = GLError
+
+
+class GLUError(Exception):
+    """PyOpenGL's GLU error class (glemu's GLU calls report as libGLU does, by return value)."""
+
+
+GLUerror = GLUError

@@ -6,7 +6,10 @@ import numpy as np
 from core import texture as T
 
 from . import enums as E
-from ._call import Fail, check_enum, gl_call
+from ._call import Fail, check_enum, gl_call, pad_vector
+
+# Completes a shorter colour (see _call.pad_vector): the initial (0, 0, 0, 0), but alpha 1.
+_OPAQUE_BLACK = (0.0, 0.0, 0.0, 1.0)
 
 FOG_MODES = {E.GL_LINEAR: T.FOG_LINEAR, E.GL_EXP: T.FOG_EXP, E.GL_EXP2: T.FOG_EXP2}
 
@@ -54,7 +57,7 @@ def _set(st, pname, values):
     elif pname == E.GL_FOG_INDEX:
         fs.index = float(values[0])
     elif pname == E.GL_FOG_COLOR:
-        fs.color = tuple(min(max(float(c), 0.0), 1.0) for c in values[:4])
+        fs.color = tuple(min(max(c, 0.0), 1.0) for c in pad_vector(values[:4], _OPAQUE_BLACK))
     else:
         raise Fail(E.GL_INVALID_ENUM)
 

@@ -4,6 +4,8 @@ Each function validates, then stores state or hands a batch to core; the state r
 its translation to core live in state.py, geometry in immediate.py and matrices.py,
 queries in queries.py.
 """
+import sys
+
 from core import accum, pipeline
 from core import state as S
 
@@ -46,7 +48,10 @@ from .logicop import *  # noqa: F401,F403
 from .logicop import __all__ as _logicop_all
 from .stipple import *  # noqa: F401,F403
 from .stipple import __all__ as _stipple_all
-from .state import BLEND_FACTORS, COMPARE, MAX_VIEWPORT_DIM, STENCIL_OPS
+from .pyopengl_names import *  # noqa: F401,F403
+from .pyopengl_names import __all__ as _pyopengl_names_all
+from .state import (BLEND_FACTORS, COMPARE, MAX_VIEWPORT_DIM, STENCIL_BACK, STENCIL_BACK_EXT, STENCIL_FRONT,
+                    STENCIL_OPS)
 
 
 def _clamp01(v):
@@ -54,9 +59,30 @@ def _clamp01(v):
 
 
 # --- enables -----------------------------------------------------------------------------
+# Enabling a test whose buffer the context lacks is legal (the test then always passes, spec
+# 4.1.5/4.1.6); GLUT's fewest-bits rule gives no depth buffer without GLUT_DEPTH, which a
+# program ported from a system that gave one anyway may not expect: say so once per context.
+_MISSING_BUFFER = {E.GL_DEPTH_TEST: ("depth_bits", "depth", "GLUT_DEPTH"),
+                   E.GL_STENCIL_TEST: ("stencil_bits", "stencil", "GLUT_STENCIL")}
+
+
+def _warn_missing_buffer(st, cap):
+    attr, what, flag = _MISSING_BUFFER[cap]
+    ctx = st.ctx
+    warned = ctx.__dict__.setdefault("_missing_buffer_warned", set())
+    if getattr(ctx.fb.ds_format, attr) or cap in warned:
+        return
+    warned.add(cap)
+    name = "GL_DEPTH_TEST" if cap == E.GL_DEPTH_TEST else "GL_STENCIL_TEST"
+    print(f"glemu: warning: {name} enabled on a context without a {what} buffer (the test always passes;"
+          f" ask for one with {flag} in glutInitDisplayMode)", file=sys.stderr)
+
+
 @gl_call()
 def glEnable(st, cap):
     st.enabled[check_enum(cap, st.enabled)] = True
+    if cap in _MISSING_BUFFER:
+        _warn_missing_buffer(st, cap)
 
 
 @gl_call()
@@ -65,25 +91,78 @@ def glDisable(st, cap):
 
 
 # --- stencil -----------------------------------------------------------------------------
+# Which slots (glemu/state.py STENCIL_*) a face argument of glStencil*Separate names.
+_SEPARATE_FACES = {E.GL_FRONT: (STENCIL_FRONT,), E.GL_BACK: (STENCIL_BACK,),
+                   E.GL_FRONT_AND_BACK: (STENCIL_FRONT, STENCIL_BACK)}
+
+
+def _unseparated_faces(st):
+    """The slots glStencilFunc/Op/Mask set: the EXT back face after
+    glActiveStencilFaceEXT(GL_BACK) (whether or not two-side testing is enabled, as Mesa),
+    otherwise the front and the GL 2.0 back face (GL 2.0, 4.1.4)."""
+    if st.stencil_active_face == STENCIL_BACK_EXT:
+        return (STENCIL_BACK_EXT,)
+    return (STENCIL_FRONT, STENCIL_BACK)
+
+
+def _stencil_func(st, faces, func, ref, mask):
+    check_enum(func, COMPARE)
+    for f in faces:
+        sf = st.stencil_faces[f]
+        sf.func = func
+        # ref is a GLint: 0xFFFFFFFF arrives as -1 (and then clamps to 0 at use), as through ctypes.
+        sf.ref = (int(ref) + 2 ** 31) % 2 ** 32 - 2 ** 31
+        sf.value_mask = int(mask) & 0xFFFFFFFF
+
+
+def _stencil_op(st, faces, sfail, zfail, zpass):
+    for op in (sfail, zfail, zpass):
+        check_enum(op, STENCIL_OPS)
+    for f in faces:
+        sf = st.stencil_faces[f]
+        sf.fail, sf.zfail, sf.zpass = sfail, zfail, zpass
+
+
+def _stencil_mask(st, faces, mask):
+    for f in faces:
+        st.stencil_faces[f].write_mask = int(mask) & 0xFFFFFFFF
+
+
 @gl_call()
 def glStencilFunc(st, func, ref, mask):
-    check_enum(func, COMPARE)
-    st.stencil_func = func
-    # ref is a GLint: 0xFFFFFFFF arrives as -1 (and then clamps to 0 at use), as through ctypes.
-    st.stencil_ref = (int(ref) + 2 ** 31) % 2 ** 32 - 2 ** 31
-    st.stencil_value_mask = int(mask) & 0xFFFFFFFF
+    _stencil_func(st, _unseparated_faces(st), func, ref, mask)
 
 
 @gl_call()
 def glStencilOp(st, sfail, zfail, zpass):
-    for op in (sfail, zfail, zpass):
-        check_enum(op, STENCIL_OPS)
-    st.stencil_fail, st.stencil_zfail, st.stencil_zpass = sfail, zfail, zpass
+    _stencil_op(st, _unseparated_faces(st), sfail, zfail, zpass)
 
 
 @gl_call()
 def glStencilMask(st, mask):
-    st.stencil_write_mask = int(mask) & 0xFFFFFFFF
+    _stencil_mask(st, _unseparated_faces(st), mask)
+
+
+@gl_call()
+def glStencilFuncSeparate(st, face, func, ref, mask):
+    _stencil_func(st, _SEPARATE_FACES[check_enum(face, _SEPARATE_FACES)], func, ref, mask)
+
+
+@gl_call()
+def glStencilOpSeparate(st, face, sfail, zfail, zpass):
+    _stencil_op(st, _SEPARATE_FACES[check_enum(face, _SEPARATE_FACES)], sfail, zfail, zpass)
+
+
+@gl_call()
+def glStencilMaskSeparate(st, face, mask):
+    _stencil_mask(st, _SEPARATE_FACES[check_enum(face, _SEPARATE_FACES)], mask)
+
+
+@gl_call()
+def glActiveStencilFaceEXT(st, face):
+    """EXT_stencil_two_side: GL_FRONT or GL_BACK, the face glStencilFunc/Op/Mask set."""
+    st.stencil_active_face = {E.GL_FRONT: STENCIL_FRONT,
+                              E.GL_BACK: STENCIL_BACK_EXT}[check_enum(face, (E.GL_FRONT, E.GL_BACK))]
 
 
 @gl_call()
@@ -233,7 +312,7 @@ def glClear(st, mask):
             rgba=st.clear_color if mask & E.GL_COLOR_BUFFER_BIT else None, color_write=color_write,
             depth=st.clear_depth if mask & E.GL_DEPTH_BUFFER_BIT and st.depth_write else None,
             stencil=st.clear_stencil if mask & E.GL_STENCIL_BUFFER_BIT else None,
-            stencil_write_mask=st.stencil_write_mask)
+            stencil_write_mask=st.stencil_faces[STENCIL_FRONT].write_mask)
     if mask & E.GL_ACCUM_BUFFER_BIT:
         accum.clear_accum(fb, rect, st.clear_accum)
 
@@ -286,4 +365,4 @@ __all__ = sorted(
     + list(_immediate_all) + list(_lists_all) + list(_lighting_all) + list(_matrices_all) + list(_queries_all)
     + list(_pixels_all) + list(_feedback_all) + list(_texture_all) + list(_texgen_all) + list(_fog_all)
     + list(_polygon_all) + list(_clipping_all) + list(_attrib_all) + list(_arrays_all)
-    + list(_logicop_all) + list(_stipple_all) + list(_select_all) + list(_evaluators_all))
+    + list(_logicop_all) + list(_stipple_all) + list(_pyopengl_names_all) + list(_select_all) + list(_evaluators_all))

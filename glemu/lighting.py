@@ -26,7 +26,7 @@ import numpy as np
 from core import lighting as CL
 
 from . import enums as E
-from ._call import Fail, check_enum, gl_call
+from ._call import Fail, check_enum, gl_call, pad_vector
 
 MAX_LIGHTS = 8
 _LIGHTS = range(E.GL_LIGHT0, E.GL_LIGHT0 + MAX_LIGHTS)
@@ -76,15 +76,19 @@ def _int_to_unit(c):
     return (2.0 * float(c) + 1.0) / (2.0 ** 32 - 1)
 
 
-def _values(params, count, integer_colour=False):
-    """params (a number or a sequence, as PyOpenGL accepts them) as `count` floats."""
+def _values(params, count, integer_colour=False, initial=None):
+    """params (a number or a sequence, as PyOpenGL accepts them) as `count` floats. A shorter
+    vector is completed from `initial` (see _call.pad_vector) when given, else it is
+    GL_INVALID_VALUE."""
     if isinstance(params, numbers.Number) or np.ndim(params) == 0:
         params = [params]
     vals = [float(x) for x in list(np.asarray(params).reshape(-1))[:count]]
-    if len(vals) < count:
-        raise Fail(E.GL_INVALID_VALUE)
     if integer_colour:
         vals = [_int_to_unit(x) for x in vals]
+    if len(vals) < count:
+        if initial is None:
+            raise Fail(E.GL_INVALID_VALUE)
+        vals = pad_vector(vals, initial)
     return vals
 
 
@@ -102,10 +106,22 @@ _LIGHT_SIZE = {E.GL_AMBIENT: 4, E.GL_DIFFUSE: 4, E.GL_SPECULAR: 4, E.GL_POSITION
                E.GL_SPOT_DIRECTION: 3, **{p: 1 for p in _LIGHT_SCALARS}}
 
 
+def _light_initial(light, pname):
+    """The initial value of a vector parameter (completes a shorter one; colours: alpha 1)."""
+    if pname == E.GL_POSITION:
+        return (0.0, 0.0, 1.0, 0.0)
+    if pname == E.GL_SPOT_DIRECTION:
+        return (0.0, 0.0, -1.0)
+    if pname in (E.GL_DIFFUSE, E.GL_SPECULAR) and light == E.GL_LIGHT0:
+        return (1.0, 1.0, 1.0, 1.0)
+    return (0.0, 0.0, 0.0, 1.0) if pname in _LIGHT_COLOURS else None
+
+
 def _set_light(st, light, pname, params, integer=False):
     lt = _light(st, light)
     check_enum(pname, _LIGHT_SIZE)
-    v = _values(params, _LIGHT_SIZE[pname], integer and pname in _LIGHT_COLOURS)
+    v = _values(params, _LIGHT_SIZE[pname], integer and pname in _LIGHT_COLOURS,
+                _light_initial(light, pname))
     mv = st.stacks[E.GL_MODELVIEW][-1]
     if pname == E.GL_AMBIENT:
         lt.ambient = np.array(v)
@@ -197,7 +213,7 @@ def _set_model(st, pname, params, integer=False):
     check_enum(pname, _MODEL_PNAMES)
     lm = st.lighting
     if pname == E.GL_LIGHT_MODEL_AMBIENT:
-        lm.model_ambient = np.array(_values(params, 4, integer))
+        lm.model_ambient = np.array(_values(params, 4, integer, (0.2, 0.2, 0.2, 1.0)))
     elif pname == E.GL_LIGHT_MODEL_LOCAL_VIEWER:
         lm.local_viewer = _values(params, 1)[0] != 0.0
     else:
@@ -251,6 +267,12 @@ def _set_material(st, face, pname, params, integer=False):
     _apply_material(lm, face, pname, params, integer)
 
 
+# Initial values that complete a shorter colour (GL_AMBIENT_AND_DIFFUSE: the diffuse one).
+_MATERIAL_INITIAL = {E.GL_EMISSION: (0.0, 0.0, 0.0, 1.0), E.GL_AMBIENT: (0.2, 0.2, 0.2, 1.0),
+                     E.GL_DIFFUSE: (0.8, 0.8, 0.8, 1.0), E.GL_SPECULAR: (0.0, 0.0, 0.0, 1.0),
+                     E.GL_AMBIENT_AND_DIFFUSE: (0.8, 0.8, 0.8, 1.0)}
+
+
 def _apply_material(lm, face, pname, params, integer):
     if pname == E.GL_SHININESS:
         s = _values(params, 1)[0]
@@ -259,11 +281,11 @@ def _apply_material(lm, face, pname, params, integer):
         for f in _FACES[face]:
             lm.materials[f][CL.SHININESS, 0] = s
     elif pname == E.GL_COLOR_INDEXES:
-        v = tuple(_values(params, 3))
+        v = tuple(_values(params, 3, initial=(0.0, 1.0, 1.0)))
         for f in _FACES[face]:
             lm.color_indexes[f] = v
     else:
-        v = _values(params, 4, integer)
+        v = _values(params, 4, integer, _MATERIAL_INITIAL[pname])
         for f in _FACES[face]:
             for row in _MATERIAL_ROWS[pname]:
                 lm.materials[f][row] = v

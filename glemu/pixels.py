@@ -141,7 +141,9 @@ for _t in ("f", "d", "i", "s"):
 
 
 def glRasterPos(*v):
-    """PyOpenGL's convenience form: glRasterPos(x, y[, z[, w]])."""
+    """PyOpenGL's convenience form: glRasterPos(x, y[, z[, w]]) or glRasterPos(sequence)."""
+    if len(v) == 1:
+        v = tuple(v[0])
     return globals()[f"glRasterPos{len(v)}d"](*v)
 
 

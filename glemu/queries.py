@@ -18,13 +18,14 @@ from . import logicop as _logicop
 from . import stipple as _stipple
 from . import texture as _texture
 from ._call import Fail, check_enum, gl_call
-from .state import MAX_STACK, MAX_VIEWPORT_DIM
+from .state import MAX_STACK, MAX_VIEWPORT_DIM, STENCIL_BACK, STENCIL_BACK_EXT
 
 VENDOR = b"stencilemu"
 RENDERER = b"glemu software rasterizer"
 VERSION = b"1.1 glemu 0.1"
 # Only what is really implemented.
-EXTENSIONS = b"GL_EXT_stencil_wrap GL_EXT_blend_color GL_NV_blend_square"
+EXTENSIONS = (b"GL_EXT_stencil_wrap GL_EXT_blend_color GL_NV_blend_square GL_EXT_stencil_two_side"
+              b" GL_ARB_depth_clamp GL_NV_depth_clamp")
 
 
 def _fb(st):
@@ -33,6 +34,18 @@ def _fb(st):
 
 def _stencil_max(st):
     return (1 << _fb(st).stencil_bits) - 1
+
+
+def _active_face(st):
+    return st.stencil_faces[st.stencil_active_face]
+
+
+def _back_face(st):
+    return st.stencil_faces[STENCIL_BACK]
+
+
+def _stencil_ref(st, sf):
+    return min(max(sf.ref, 0), _stencil_max(st))
 
 
 def _uint_as_int(v):
@@ -60,14 +73,24 @@ _GETTERS = {
     E.GL_DEPTH_CLEAR_VALUE: ("n", lambda st: (st.clear_depth,)),
     E.GL_DEPTH_FUNC: ("i", lambda st: (st.depth_func,)),
     E.GL_STENCIL_CLEAR_VALUE: ("i", lambda st: (st.clear_stencil & _stencil_max(st),)),
-    E.GL_STENCIL_FUNC: ("i", lambda st: (st.stencil_func,)),
-    E.GL_STENCIL_VALUE_MASK: ("i", lambda st: (_uint_as_int(st.stencil_value_mask),)),
-    E.GL_STENCIL_FAIL: ("i", lambda st: (st.stencil_fail,)),
-    E.GL_STENCIL_PASS_DEPTH_FAIL: ("i", lambda st: (st.stencil_zfail,)),
-    E.GL_STENCIL_PASS_DEPTH_PASS: ("i", lambda st: (st.stencil_zpass,)),
-    # The reference is reported clamped to the stencil range, as Mesa does.
-    E.GL_STENCIL_REF: ("i", lambda st: (min(max(st.stencil_ref, 0), _stencil_max(st)),)),
-    E.GL_STENCIL_WRITEMASK: ("i", lambda st: (st.stencil_write_mask & _stencil_max(st),)),
+    # GL_STENCIL_* read the face glActiveStencilFaceEXT chose, GL_STENCIL_BACK_* the GL 2.0
+    # back face (as Mesa, main/get.c); the reference is reported clamped to the stencil range.
+    E.GL_STENCIL_FUNC: ("i", lambda st: (_active_face(st).func,)),
+    E.GL_STENCIL_VALUE_MASK: ("i", lambda st: (_uint_as_int(_active_face(st).value_mask),)),
+    E.GL_STENCIL_FAIL: ("i", lambda st: (_active_face(st).fail,)),
+    E.GL_STENCIL_PASS_DEPTH_FAIL: ("i", lambda st: (_active_face(st).zfail,)),
+    E.GL_STENCIL_PASS_DEPTH_PASS: ("i", lambda st: (_active_face(st).zpass,)),
+    E.GL_STENCIL_REF: ("i", lambda st: (_stencil_ref(st, _active_face(st)),)),
+    E.GL_STENCIL_WRITEMASK: ("i", lambda st: (_active_face(st).write_mask & _stencil_max(st),)),
+    E.GL_STENCIL_BACK_FUNC: ("i", lambda st: (_back_face(st).func,)),
+    E.GL_STENCIL_BACK_VALUE_MASK: ("i", lambda st: (_uint_as_int(_back_face(st).value_mask),)),
+    E.GL_STENCIL_BACK_FAIL: ("i", lambda st: (_back_face(st).fail,)),
+    E.GL_STENCIL_BACK_PASS_DEPTH_FAIL: ("i", lambda st: (_back_face(st).zfail,)),
+    E.GL_STENCIL_BACK_PASS_DEPTH_PASS: ("i", lambda st: (_back_face(st).zpass,)),
+    E.GL_STENCIL_BACK_REF: ("i", lambda st: (_stencil_ref(st, _back_face(st)),)),
+    E.GL_STENCIL_BACK_WRITEMASK: ("i", lambda st: (_back_face(st).write_mask & _stencil_max(st),)),
+    E.GL_ACTIVE_STENCIL_FACE_EXT: ("i", lambda st: (E.GL_BACK if st.stencil_active_face == STENCIL_BACK_EXT
+                                                    else E.GL_FRONT,)),
     E.GL_MATRIX_MODE: ("i", lambda st: (st.matrix_mode,)),
     E.GL_VIEWPORT: ("i", lambda st: st.viewport),
     E.GL_MODELVIEW_STACK_DEPTH: ("i", lambda st: (len(st.stacks[E.GL_MODELVIEW]),)),

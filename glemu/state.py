@@ -41,6 +41,7 @@ CAPABILITIES = (
     E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT, E.GL_POLYGON_SMOOTH, E.GL_POLYGON_STIPPLE,
     E.GL_RESCALE_NORMAL, E.GL_SCISSOR_TEST, E.GL_STENCIL_TEST, E.GL_TEXTURE_1D, E.GL_TEXTURE_2D,
     E.GL_MULTISAMPLE, E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q,
+    E.GL_STENCIL_TEST_TWO_SIDE_EXT, E.GL_DEPTH_CLAMP,
     *range(E.GL_MAP1_COLOR_4, E.GL_MAP1_VERTEX_4 + 1), *range(E.GL_MAP2_COLOR_4, E.GL_MAP2_VERTEX_4 + 1),
     *range(E.GL_LIGHT0, E.GL_LIGHT0 + 8), *range(E.GL_CLIP_PLANE0, E.GL_CLIP_PLANE0 + 6),
 )
@@ -54,6 +55,26 @@ MAX_NEW_NAMES = 1 << 22
 MAX_STACK = {E.GL_MODELVIEW: 32, E.GL_PROJECTION: 32, E.GL_TEXTURE: 10}
 
 
+# Stencil state slots, laid out as Mesa keeps them (main/stencil.c): the front face, the
+# GL 2.0 back face (glStencil*Separate(GL_BACK), and glStencilFunc/Op/Mask while the
+# front face is active), and EXT_stencil_two_side's back face (glStencilFunc/Op/Mask after
+# glActiveStencilFaceEXT(GL_BACK)). Back-facing polygons use STENCIL_BACK_EXT while
+# GL_STENCIL_TEST_TWO_SIDE_EXT is enabled, STENCIL_BACK otherwise; points, lines and
+# bitmaps/pixels are front-facing. GL_STENCIL_BACK_* queries read STENCIL_BACK.
+STENCIL_FRONT, STENCIL_BACK, STENCIL_BACK_EXT = 0, 1, 2
+
+
+class StencilFace:
+    """One face's stencil test and ops, with the spec's initial values."""
+
+    def __init__(self):
+        self.func = E.GL_ALWAYS
+        self.ref = 0                    # as given (a GLint); clamped to [0, 2^bits - 1] at use
+        self.value_mask = 0xFFFFFFFF
+        self.fail = self.zfail = self.zpass = E.GL_KEEP
+        self.write_mask = 0xFFFFFFFF
+
+
 class GLState:
     def __init__(self, ctx):
         self.ctx = ctx
@@ -62,12 +83,10 @@ class GLState:
         self.enabled = {cap: False for cap in CAPABILITIES}
         self.enabled[E.GL_DITHER] = True
         self.enabled[E.GL_MULTISAMPLE] = True
-        # Stencil (front state serves both faces in GL 1.x).
-        self.stencil_func = E.GL_ALWAYS
-        self.stencil_ref = 0
-        self.stencil_value_mask = 0xFFFFFFFF
-        self.stencil_fail = self.stencil_zfail = self.stencil_zpass = E.GL_KEEP
-        self.stencil_write_mask = 0xFFFFFFFF
+        # Stencil, per face (slots STENCIL_FRONT, STENCIL_BACK, STENCIL_BACK_EXT) and the
+        # face glStencilFunc/Op/Mask address (STENCIL_FRONT or STENCIL_BACK_EXT).
+        self.stencil_faces = [StencilFace() for _ in range(3)]
+        self.stencil_active_face = STENCIL_FRONT
         self.clear_stencil = 0
         # Depth.
         self.depth_func = E.GL_LESS
@@ -186,18 +205,20 @@ class GLState:
         f[S.F_ALPHA_REF] = self.alpha_ref
         i[S.I_STENCIL_TEST] = en[E.GL_STENCIL_TEST]
         smax = (1 << fb.stencil_bits) - 1
-        for face in (0, S.STENCIL_BACK):
-            i[S.I_STENCIL_FUNC + face] = COMPARE[self.stencil_func]
+        back = STENCIL_BACK_EXT if en[E.GL_STENCIL_TEST_TWO_SIDE_EXT] else STENCIL_BACK
+        for face, sf in ((0, self.stencil_faces[STENCIL_FRONT]), (S.STENCIL_BACK, self.stencil_faces[back])):
+            i[S.I_STENCIL_FUNC + face] = COMPARE[sf.func]
             # The reference is clamped to [0, 2^bits - 1] when used.
-            i[S.I_STENCIL_REF + face] = min(max(self.stencil_ref, 0), smax)
-            i[S.I_STENCIL_VALUE_MASK + face] = self.stencil_value_mask
-            i[S.I_STENCIL_SFAIL + face] = STENCIL_OPS[self.stencil_fail]
-            i[S.I_STENCIL_ZFAIL + face] = STENCIL_OPS[self.stencil_zfail]
-            i[S.I_STENCIL_ZPASS + face] = STENCIL_OPS[self.stencil_zpass]
-            i[S.I_STENCIL_WRITE_MASK + face] = self.stencil_write_mask
+            i[S.I_STENCIL_REF + face] = min(max(sf.ref, 0), smax)
+            i[S.I_STENCIL_VALUE_MASK + face] = sf.value_mask
+            i[S.I_STENCIL_SFAIL + face] = STENCIL_OPS[sf.fail]
+            i[S.I_STENCIL_ZFAIL + face] = STENCIL_OPS[sf.zfail]
+            i[S.I_STENCIL_ZPASS + face] = STENCIL_OPS[sf.zpass]
+            i[S.I_STENCIL_WRITE_MASK + face] = sf.write_mask
         i[S.I_DEPTH_TEST] = en[E.GL_DEPTH_TEST]
         i[S.I_DEPTH_FUNC] = COMPARE[self.depth_func]
         i[S.I_DEPTH_WRITE] = self.depth_write
+        i[S.I_DEPTH_CLAMP] = en[E.GL_DEPTH_CLAMP]
         i[S.I_BLEND] = en[E.GL_BLEND]
         i[S.I_BLEND_SRC_RGB] = i[S.I_BLEND_SRC_A] = BLEND_FACTORS[self.blend_src]
         i[S.I_BLEND_DST_RGB] = i[S.I_BLEND_DST_A] = BLEND_FACTORS[self.blend_dst]
@@ -339,9 +360,16 @@ class GLState:
         def name(v):
             return _ENUM_NAMES.get(v, hex(v))
         on = "on" if self.enabled[E.GL_STENCIL_TEST] else "off"
-        return (f"stencil {on} func={name(self.stencil_func)} ref={self.stencil_ref} "
-                f"mask=0x{self.stencil_value_mask & 0xFFFFFFFF:X} wmask=0x{self.stencil_write_mask & 0xFFFFFFFF:X} "
-                f"ops={name(self.stencil_fail)}/{name(self.stencil_zfail)}/{name(self.stencil_zpass)}")
+        def face(sf):
+            return (f"func={name(sf.func)} ref={sf.ref} "
+                    f"mask=0x{sf.value_mask & 0xFFFFFFFF:X} wmask=0x{sf.write_mask & 0xFFFFFFFF:X} "
+                    f"ops={name(sf.fail)}/{name(sf.zfail)}/{name(sf.zpass)}")
+        text = f"stencil {on} " + face(self.stencil_faces[STENCIL_FRONT])
+        if self.enabled[E.GL_STENCIL_TEST_TWO_SIDE_EXT]:
+            text += " back(EXT) " + face(self.stencil_faces[STENCIL_BACK_EXT])
+        elif vars(self.stencil_faces[STENCIL_BACK]) != vars(self.stencil_faces[STENCIL_FRONT]):
+            text += " back " + face(self.stencil_faces[STENCIL_BACK])
+        return text
 
     def record_step(self, call):
         """After a call that can change the stencil: draw what is pending, then record."""

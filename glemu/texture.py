@@ -20,10 +20,13 @@ import numpy as np
 from core import texture as T
 
 from . import enums as E
-from ._call import Fail, check_enum, gl_call
+from ._call import Fail, check_enum, gl_call, pad_vector
 from .state import MAX_NEW_NAMES
 from .pixels import (_FORMAT_COMPONENTS, _TYPES, _color_transfer, _compiled, _state_now, _to_rgba, _to_unit,
                      _unpack)
+
+# Completes a shorter colour (see _call.pad_vector): the initial (0, 0, 0, 0), but alpha 1.
+_OPAQUE_BLACK = (0.0, 0.0, 0.0, 1.0)
 
 MAX_TEXTURE_SIZE = 2048
 MAX_LEVEL = 11
@@ -35,6 +38,18 @@ BASE_FORMATS = {
     E.GL_LUMINANCE8_ALPHA8: T.BASE_LUMINANCE_ALPHA, E.GL_INTENSITY: T.BASE_INTENSITY,
     E.GL_INTENSITY8: T.BASE_INTENSITY, E.GL_RGB: T.BASE_RGB, E.GL_RGB8: T.BASE_RGB,
     E.GL_RGBA: T.BASE_RGBA, E.GL_RGBA8: T.BASE_RGBA}
+# The other sized formats of GL 1.1 table 3.16: each is stored as its base format (8 bits a
+# component), which the spec allows ("the GL may choose an internal representation").
+BASE_FORMATS.update({f: T.BASE_ALPHA for f in (E.GL_ALPHA4, E.GL_ALPHA12, E.GL_ALPHA16)})
+BASE_FORMATS.update({f: T.BASE_LUMINANCE for f in (E.GL_LUMINANCE4, E.GL_LUMINANCE12, E.GL_LUMINANCE16)})
+BASE_FORMATS.update({f: T.BASE_LUMINANCE_ALPHA for f in (
+    E.GL_LUMINANCE4_ALPHA4, E.GL_LUMINANCE6_ALPHA2, E.GL_LUMINANCE12_ALPHA4, E.GL_LUMINANCE12_ALPHA12,
+    E.GL_LUMINANCE16_ALPHA16)})
+BASE_FORMATS.update({f: T.BASE_INTENSITY for f in (E.GL_INTENSITY4, E.GL_INTENSITY12, E.GL_INTENSITY16)})
+BASE_FORMATS.update({f: T.BASE_RGB for f in (E.GL_R3_G3_B2, E.GL_RGB4, E.GL_RGB5, E.GL_RGB10, E.GL_RGB12,
+                                             E.GL_RGB16)})
+BASE_FORMATS.update({f: T.BASE_RGBA for f in (E.GL_RGBA2, E.GL_RGBA4, E.GL_RGB5_A1, E.GL_RGB10_A2, E.GL_RGBA12,
+                                              E.GL_RGBA16)})
 _IMAGE_FORMATS = (E.GL_RGB, E.GL_RGBA, E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA, E.GL_ALPHA, E.GL_RED,
                   E.GL_GREEN, E.GL_BLUE, E.GL_BGR, E.GL_BGRA)
 FILTERS = {E.GL_NEAREST: T.NEAREST, E.GL_LINEAR: T.LINEAR,
@@ -458,7 +473,7 @@ def _set_param(st, target, pname, values):
     check_enum(target, _TARGETS)
     obj = texture_state(st).current(target)
     if pname == E.GL_TEXTURE_BORDER_COLOR:
-        obj.border_color = tuple(min(max(float(c), 0.0), 1.0) for c in values[:4])
+        obj.border_color = tuple(min(max(c, 0.0), 1.0) for c in pad_vector(values[:4], _OPAQUE_BLACK))
         obj.touched()
         return
     if pname == E.GL_TEXTURE_PRIORITY:
@@ -633,7 +648,7 @@ def _set_env(st, target, pname, values):
     if pname == E.GL_TEXTURE_ENV_MODE:
         ts.env_mode = check_enum(int(values[0]), ENV_MODES)
     elif pname == E.GL_TEXTURE_ENV_COLOR:
-        ts.env_color = tuple(min(max(float(c), 0.0), 1.0) for c in values[:4])
+        ts.env_color = tuple(min(max(c, 0.0), 1.0) for c in pad_vector(values[:4], _OPAQUE_BLACK))
     else:
         raise Fail(E.GL_INVALID_ENUM)
 

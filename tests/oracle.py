@@ -32,8 +32,11 @@ requires_mesa = pytest.mark.skipif(not _MESA,
 
 def _mesa_namespace():
     from OpenGL import GL, GLU
+    from OpenGL.GL.EXT import stencil_two_side
+    from OpenGL.GL.NV import depth_clamp
     ns = types.SimpleNamespace()
-    for mod in (GL, GLU):
+    # Extensions glemu implements whose names PyOpenGL keeps out of OpenGL.GL.
+    for mod in (GL, GLU, stencil_two_side, depth_clamp):
         for k in dir(mod):
             if k.startswith(("gl", "GL", "glu", "GLU")):
                 setattr(ns, k, getattr(mod, k))

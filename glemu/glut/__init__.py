@@ -81,4 +81,6 @@ from .visuals import (ACCUM_BITS, COLOR_BITS, EQ, GT, GTE, LT, LTE, MIN, NEQ,  #
                       visual_for_string)
 from .windows import *  # noqa: F401,F403
 
+GLUTerror = GLUTError      # PyOpenGL's second spelling
+
 __all__ = sorted(name for name in globals() if name.startswith(("glut", "GLUT_")))

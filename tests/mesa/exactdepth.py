@@ -24,6 +24,7 @@ GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE = 0x1700, 0x1701, 0x1702
 GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP = 0, 1, 2, 3
 GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN = 4, 5, 6
 GL_QUADS, GL_QUAD_STRIP, GL_POLYGON = 7, 8, 9
+GL_DEPTH_CLAMP = 0x864F
 
 
 def _ortho(l, r, b, t, n, f):
@@ -81,7 +82,8 @@ class Recorder(types.SimpleNamespace):
         self.depth_range = (0.0, 1.0)
         self.clear_depth = 1.0
         self.clear_depths = []
-        self.polygons = []       # (clip-space vertices (n, 4), viewport, depth range)
+        self.polygons = []       # (clip-space vertices (n, 4), viewport, depth range, depth clamp)
+        self.depth_clamp = False
         self.prim = None
         self.verts = []
 
@@ -163,6 +165,14 @@ class Recorder(types.SimpleNamespace):
         self.clear_depths.append(self.clear_depth)
 
     # geometry
+    def glEnable(self, cap):
+        if cap == GL_DEPTH_CLAMP:
+            self.depth_clamp = True
+
+    def glDisable(self, cap):
+        if cap == GL_DEPTH_CLAMP:
+            self.depth_clamp = False
+
     def glBegin(self, mode):
         self.prim, self.verts = mode, []
 
@@ -189,7 +199,7 @@ class Recorder(types.SimpleNamespace):
     glVertex3fv = glVertex2fv
 
     def _polygon(self, vs):
-        self.polygons.append((np.array(vs), self.viewport, self.depth_range))
+        self.polygons.append((np.array(vs), self.viewport, self.depth_range, self.depth_clamp))
 
     def glEnd(self):
         v, p = self.verts, self.prim
@@ -224,13 +234,17 @@ class Recorder(types.SimpleNamespace):
         self.glRectf(a[0], a[1], b[0], b[1])
 
 
-def _near_clip(vs):
-    """Clip a clip-space polygon against z >= -w (the near plane); keeps w > 0 for a frustum."""
+def _near_clip(vs, depth_clamp=False):
+    """Clip a clip-space polygon against z >= -w (the near plane); keeps w > 0 for a frustum.
+    Under depth clamp against w >= 1e-9 instead (only the part in front of the eye)."""
     out = []
     n = len(vs)
     for i in range(n):
         a, b = vs[i], vs[(i + 1) % n]
-        da, db = a[2] + a[3], b[2] + b[3]
+        if depth_clamp:
+            da, db = a[3] - 1e-9, b[3] - 1e-9
+        else:
+            da, db = a[2] + a[3], b[2] + b[3]
         if da >= 0:
             out.append(a)
         if (da >= 0) != (db >= 0):
@@ -239,9 +253,9 @@ def _near_clip(vs):
     return out
 
 
-def window_plane(clip_vs, viewport, depth_range):
+def window_plane(clip_vs, viewport, depth_range, depth_clamp=False):
     """(a, b, c) with window z = a x + b y + c over the polygon, or None if it is edge-on."""
-    vs = _near_clip(list(clip_vs))
+    vs = _near_clip(list(clip_vs), depth_clamp)
     vs = [v for v in vs if v[3] > 0]
     if len(vs) < 3:
         return None
@@ -275,11 +289,13 @@ def planes_at(rec, w, h, depth_bits=24):
     ys, xs = np.mgrid[0:h, 0:w] + 0.5
     scale = float((1 << depth_bits) - 1)
     layers = [np.full((h, w), d * scale) for d in set(rec.clear_depths)]
-    for clip_vs, vp, dr in rec.polygons:
-        pl = window_plane(clip_vs, vp, dr)
+    for clip_vs, vp, dr, clamp in rec.polygons:
+        pl = window_plane(clip_vs, vp, dr, clamp)
         if pl is None:
             continue
         z = pl[0] * xs + pl[1] * ys + pl[2]
+        if clamp:                   # depth clamp: to the depth range
+            z = np.clip(z, min(dr), max(dr))
         z = np.where((z >= 0) & (z <= 1), z * scale, np.nan)
         layers.append(z)
     return np.array(layers) if layers else np.full((1, h, w), np.nan)
