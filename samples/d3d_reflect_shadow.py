@@ -47,7 +47,6 @@ import math
 import sys
 
 from d3demu import *
-from d3demu import present
 from d3dutil import *
 
 # -------------------------------------------------------------------------------------
@@ -541,23 +540,8 @@ def ParseCommandLine(argv):
 def main(argv):
     """WinMain: initialise, run the message loop until the wanted frames were presented
     (d3demu's stand-in for WM_QUIT), clean up."""
-    ParseCommandLine(argv)
-    for step in (InitDirectDraw, InitDirect3D, InitDeviceObjects):
-        hr = step()
-        if FAILED(hr):
-            print("d3d_reflect_shadow: %s failed: %s" % (step.__name__, hresult_name(hr)))
-            Cleanup()
-            return 1
-    while not present.done():
-        hr = Render()
-        if SUCCEEDED(hr):
-            hr = ShowFrame()
-        if FAILED(hr):
-            print("d3d_reflect_shadow: drawing failed: %s" % hresult_name(hr))
-            break
-        FrameMove()
-    Cleanup()
-    return 0
+    return D3DFrame_WinMain("d3d_reflect_shadow", argv, ParseCommandLine, (InitDirectDraw, InitDirect3D, InitDeviceObjects),
+                            Render, ShowFrame, Cleanup, FrameMove)
 
 
 if __name__ == "__main__":

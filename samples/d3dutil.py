@@ -16,8 +16,34 @@ import ctypes
 import math
 
 from d3demu import *  # noqa: F401,F403
+from d3demu import present
 
 TRUE, FALSE = 1, 0
+
+
+# ------------------------------------------------------------------ the framework's WinMain
+def D3DFrame_WinMain(name, argv, ParseCommandLine, steps, Render, ShowFrame, Cleanup, FrameMove=None):
+    """WinMain of a D3DFrame sample: parse the command line, run the initialisation steps,
+    then the message loop (render, show, move) until the wanted frames were presented
+    (d3demu's stand-in for WM_QUIT), and clean up. Returns the process exit code."""
+    ParseCommandLine(argv)
+    for step in steps:
+        hr = step()
+        if FAILED(hr):
+            print("%s: %s failed: %s" % (name, step.__name__, hresult_name(hr)))
+            Cleanup()
+            return 1
+    while not present.done():
+        hr = Render()
+        if SUCCEEDED(hr):
+            hr = ShowFrame()
+        if FAILED(hr):
+            print("%s: drawing failed: %s" % (name, hresult_name(hr)))
+            break
+        if FrameMove is not None:
+            FrameMove()
+    Cleanup()
+    return 0
 
 
 # ------------------------------------------------------------------ the framework's device
