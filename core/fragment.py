@@ -114,7 +114,8 @@ def quantise_depth(z, dmax):
     this matches its draws and clears at z = 0.1, 1/3, 0.37, 0.5, ...). Planes wider than
     float32's mantissa round in float64."""
     if dmax <= 16777215.0:
-        return np.int64(np.rint(np.float32(np.float32(z) * np.float32(dmax))))
+        # Through int32: AVX2 converts floats to 32-bit integers only, and the value fits.
+        return np.int64(np.int32(np.rint(np.float32(np.float32(z) * np.float32(dmax)))))
     return np.int64(np.rint(z * dmax))
 
 

@@ -66,6 +66,8 @@ I_POINT_CLIP_XY = next(_i)
 # (Wine's D3D on llvmpipe, measured: its storage rows run top first, so both pick the
 # pixel above on the screen, and in x GL takes the right one, D3D the left).
 I_TIE_HIGH = next(_i)
+# Precision profile (core/profiles.py codes): EXACT 0, FAST 1.
+I_PROFILE = next(_i)
 N_ISTATE = next(_i)
 
 _f = iter(range(1000))

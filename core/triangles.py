@@ -316,7 +316,6 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
     front = face_params(ist, False)
     back = face_params(ist, True)
     alive = np.zeros(max(rx1 - rx0, 1), np.int64)
-    no_alive = np.zeros(0, np.int64)
     attr = np.zeros(max(k, 4))
     shade_tex = ist[S.I_TEXTURE] != 0 or ist[S.I_FOG] != 0
     tex_out = np.zeros(4)
@@ -389,8 +388,7 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
                                    is_back, ist, fst, color, ds)
                 continue
             if ds_on:
-                depth_stencil_span(ds[j], lo, hi, zrow, pzx, zlo, zhi, fp, dfunc, dwrite, ist,
-                                   alive if cmask != 0 else no_alive)
+                depth_stencil_span(ds[j], lo, hi, zrow, pzx, zlo, zhi, fp, dfunc, dwrite, ist, alive)
             if cmask == 0:
                 continue
             for i in range(lo, hi + 1):

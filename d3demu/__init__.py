@@ -15,8 +15,10 @@ from .hresults import *  # noqa: F401,F403
 from .structs import *  # noqa: F401,F403
 from .ddraw import DirectDrawCreate
 from .present import configure_headless
+from .profile import get_profile, set_profile
 
 # What `from d3demu import *` gives: the C names, not the package's modules.
 __all__ = sorted({name for m in (constants, guids, hresults, structs) for name, value in vars(m).items()
                   if not name.startswith("_") and not isinstance(value, type(constants))}
                  | {"DirectDrawCreate", "configure_headless"})
+# d3demu.set_profile / get_profile stay out of the star import: they are not DX6 names.

@@ -26,6 +26,7 @@ from . import renderstates as R
 from .caps import fill_device_desc
 from .com import Unknown
 from .fog import fog_coordinates
+from .profile import profile_code
 from .texture import bind_texture, stage_default
 from .structs import D3DMATRIX
 from .vertices import PRIMITIVE_TYPES, as_bytes, decode, decode_strided, layout
@@ -86,6 +87,7 @@ class Device3(Unknown):
         self.textures = [None] * 8
         self.stage_states = [dict() for _ in range(8)]
         self.ps = PipelineState()
+        self.profile = None     # d3demu.set_profile(name, device); None follows the default
         present.start_steps(lambda: self.framebuffer()[0].stencil_values())
 
     def interfaces(self):
@@ -330,6 +332,7 @@ class Device3(Unknown):
         fb, _ = self.framebuffer()
         ps = self.ps
         R.apply(self.rs, ps, fb.stencil_bits)
+        ps.i[S.I_PROFILE] = profile_code(self)
         vp = self.viewport.data
         D.viewport_state(ps, vp, fb.width, fb.height, verts.transformed)
         dropped = eye_z = None

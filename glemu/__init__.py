@@ -3,6 +3,7 @@
 `from glemu import *` brings the gl*, glu* and glut* names, as PyOpenGL's
 `from OpenGL.GL import *` etc. would.
 """
+from .context import get_profile, set_profile  # noqa: F401
 from .errors import GLError, GLerror, GLUError, GLUerror, set_raise_errors  # noqa: F401
 from .gl import *  # noqa: F401,F403
 from .glu import *  # noqa: F401,F403

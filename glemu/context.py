@@ -5,12 +5,13 @@ call then acts on `current()`.
 """
 import numpy as np
 
-from core import formats
+from core import formats, profiles
 from core.framebuffer import Framebuffer
 
 from .state import GLState
 
 _current = None
+_next_profile = None   # set_profile before any context: the profile of contexts created next
 
 
 class Context:
@@ -21,6 +22,7 @@ class Context:
             if ds_format is None:
                 raise ValueError(f"no depth/stencil format with depth>={depth_bits} stencil>={stencil_bits}")
         self.double = bool(double)
+        self.profile = _next_profile or profiles.default_name()
         self.fb = Framebuffer(width, height, color_buffers=2 if double else 1,
                               alpha_bits=alpha_bits, ds_format=ds_format, accum_bits=accum_bits)
         self.state = GLState(self)
@@ -59,3 +61,23 @@ def make_current(ctx):
 
 def current():
     return _current
+
+
+def set_profile(name):
+    """Choose the precision profile ("exact" or "fast", core/profiles.py) of the current
+    context; with no current context, of the contexts created from now on. Unknown names
+    raise ValueError (this is glemu's own call, not a GL one)."""
+    global _next_profile
+    profiles.code(name)
+    if _current is None:
+        _next_profile = name
+        return
+    _current.state.changed()
+    _current.profile = name
+
+
+def get_profile():
+    """The current context's profile, or the one the next context will get."""
+    if _current is None:
+        return _next_profile or profiles.default_name()
+    return _current.profile

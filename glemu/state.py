@@ -8,7 +8,7 @@ flushed when state changes or a result is read.
 import numpy as np
 
 from core import codes as C
-from core import pipeline
+from core import pipeline, profiles
 from core import state as S
 
 from . import enums as E
@@ -198,6 +198,7 @@ class GLState:
             sx, sy, sw, sh = self.scissor
             x0, y0, x1, y1 = max(x0, sx), max(y0, sy), min(x1, sx + sw), min(y1, sy + sh)
         i[S.I_RECT_X0], i[S.I_RECT_Y0], i[S.I_RECT_X1], i[S.I_RECT_Y1] = x0, y0, x1, y1
+        i[S.I_PROFILE] = profiles.code(self.ctx.profile)   # not GL state: no attribute group saves it
         f[S.F_VP_X], f[S.F_VP_Y], f[S.F_VP_W], f[S.F_VP_H] = vx, vy, vw, vh
         f[S.F_DEPTH_NEAR], f[S.F_DEPTH_FAR] = self.depth_range
         i[S.I_ALPHA_TEST] = en[E.GL_ALPHA_TEST]

@@ -1,0 +1,58 @@
+"""Precision profiles: named trades of accuracy for speed, the same in both façades.
+
+A profile is one code in the state vector (state.I_PROFILE); the kernels branch on it
+once per span, never per pixel. What each profile changes is listed in its description
+and measured by benchmarks/bench_profiles.py.
+
+The process default comes from the environment variable STENCILEMU_PROFILE (read when a
+context or device is created); each façade lets a program choose per context.
+"""
+import os
+import sys
+
+EXACT = 0
+FAST = 1
+
+DESCRIPTIONS = {
+    "exact": (
+        "The reference, and the default. Geometry and plane set-up in float64; vertices "
+        "snapped to 1/256 pixel; coverage from exact 64-bit integer edge functions. Each "
+        "fragment's depth is evaluated from its plane in float64 and converted to the "
+        "depth buffer's integer as llvmpipe converts it (the product in float32, rounded "
+        "to nearest even). No fastmath anywhere."),
+    "fast": (
+        "Coverage, set-up and colour exactly as in exact. Depth along a span is stepped in "
+        "64-bit fixed point (32 fraction bits) from the plane's value at the span's start, "
+        "rounded to nearest: integer adds per pixel instead of a float product and "
+        "conversion. Depth then differs from exact by at most one unit where exact's "
+        "float32 product rounds differently, and only on planes of at most 24 bits "
+        "(wider planes keep exact's path). Stencil results differ only where such a "
+        "depth difference flips a depth test."),
+}
+CODES = {"exact": EXACT, "fast": FAST}
+NAMES = {code: name for name, code in CODES.items()}
+ENV = "STENCILEMU_PROFILE"
+
+
+def code(name):
+    """The profile's code; ValueError for a name that is not a profile."""
+    try:
+        return CODES[name]
+    except (KeyError, TypeError):
+        raise ValueError(f"unknown profile {name!r}; profiles: {', '.join(CODES)}") from None
+
+
+_warned = set()
+
+
+def default_name():
+    """The process default: STENCILEMU_PROFILE when it names a profile, else exact (with
+    one line on stderr, once, for a value that names no profile)."""
+    raw = os.environ.get(ENV, "")
+    name = raw.strip().lower()
+    if name in CODES:
+        return name
+    if name and raw not in _warned:
+        _warned.add(raw)
+        print(f"{ENV}={raw!r} is not a profile ({', '.join(CODES)}); using exact", file=sys.stderr)
+    return "exact"
