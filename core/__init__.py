@@ -32,3 +32,7 @@ def _drop_stale_kernel_cache():
 
 
 _drop_stale_kernel_cache()
+
+from . import compile_notice  # noqa: E402  (after the cache check: it imports numba)
+
+compile_notice.install("core.")

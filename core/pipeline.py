@@ -9,7 +9,7 @@ import numpy as np
 from . import state as S
 from .fragment import to_unorm8
 from .points_lines import draw_points, draw_lines
-from .triangles import raster_banded, raster_serial, setup_triangles
+from .triangles import bounding_pixels, raster_banded, raster_serial, setup_triangles
 
 # Below this many covered pixels (estimated from bounding boxes) threads cost more than they save.
 PARALLEL_MIN_PIXELS = 1 << 16
@@ -25,6 +25,14 @@ def bind_framebuffer(state, fb):
     i[S.I_STENCIL_SHIFT] = f.stencil_shift
 
 
+def _indices(a):
+    """Index arrays as int32, C-ordered and writable (a façade's cached arrays are read-only):
+    Numba compiles and caches one kernel per argument type, read-only flag included, and a
+    second full compile of a kernel costs more than a copy of indices ever will."""
+    a = np.ascontiguousarray(a, np.int32)
+    return a if a.flags.writeable else a.copy()
+
+
 def _empty_rect(state):
     i = state.i
     return i[S.I_RECT_X0] >= i[S.I_RECT_X1] or i[S.I_RECT_Y0] >= i[S.I_RECT_Y1]
@@ -34,22 +42,21 @@ def draw_triangles(fb, state, color, clip, attrs, tris, provoking):
     if len(tris) == 0 or _empty_rect(state):
         return
     bind_framebuffer(state, fb)
-    tri_i, tri_f, count = setup_triangles(clip, attrs, tris, provoking, state.i, state.f)
+    tri_i, tri_f, count = setup_triangles(clip, attrs, _indices(tris), _indices(provoking), state.i, state.f)
     if count == 0:
         return
     k = attrs.shape[1]
+    # None: the kernel version without texturing, fog and one-fragment-at-a-time paths.
+    i = state.i
+    uses = i[S.I_TEXTURE] or i[S.I_FOG] or i[S.I_ALPHA_TEST] or i[S.I_POLY_STIPPLE]
+    tex = state.tex if uses else None
     threads = numba.get_num_threads()
     if threads > 1:
-        t = tri_i[:count]
-        w = np.ptp(t[:, 0:6:2], axis=1)
-        h = np.ptp(t[:, 1:6:2], axis=1)
-        one2 = float(1 << (2 * int(state.i[S.I_SUBPIXEL_BITS])))
-        pixels = float((w.astype(np.float64) * h).sum()) / one2 * 0.5
-        if pixels >= PARALLEL_MIN_PIXELS:
+        if bounding_pixels(tri_i, count, state.i[S.I_SUBPIXEL_BITS]) >= PARALLEL_MIN_PIXELS:
             raster_banded(tri_i, tri_f, count, k, state.i, state.f, color, fb.depth_stencil,
-                          state.tex, state.tex_levels, threads * 4)
+                          tex, state.tex_levels, threads * 4)
             return
-    raster_serial(tri_i, tri_f, count, k, state.i, state.f, color, fb.depth_stencil, state.tex, state.tex_levels)
+    raster_serial(tri_i, tri_f, count, k, state.i, state.f, color, fb.depth_stencil, tex, state.tex_levels)
 
 
 def draw_lines_batch(fb, state, color, clip, attrs, segs, provoking, restarts=None):
@@ -62,8 +69,8 @@ def draw_lines_batch(fb, state, color, clip, attrs, segs, provoking, restarts=No
     r = _NO_RESTARTS if restarts is None else np.ascontiguousarray(restarts, np.int8)
     if len(r) not in (0, len(segs)):
         raise ValueError("restarts must have one flag per segment")
-    draw_lines(clip, attrs, segs, provoking, state.i, state.f, color, fb.depth_stencil, state.tex, state.tex_levels,
-               r)
+    draw_lines(clip, attrs, _indices(segs), _indices(provoking), state.i, state.f, color, fb.depth_stencil,
+               state.tex, state.tex_levels, r)
 
 
 _NO_RESTARTS = np.zeros(0, np.int8)
@@ -73,7 +80,7 @@ def draw_points_batch(fb, state, color, clip, attrs, idx):
     if len(idx) == 0 or _empty_rect(state):
         return
     bind_framebuffer(state, fb)
-    draw_points(clip, attrs, idx, state.i, state.f, color, fb.depth_stencil, state.tex, state.tex_levels)
+    draw_points(clip, attrs, _indices(idx), state.i, state.f, color, fb.depth_stencil, state.tex, state.tex_levels)
 
 
 def clear(fb, color, rect, *, rgba=None, color_write=15, depth=None, stencil=None, stencil_write_mask=-1):

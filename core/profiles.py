@@ -21,13 +21,15 @@ DESCRIPTIONS = {
         "depth buffer's integer as llvmpipe converts it (the product in float32, rounded "
         "to nearest even). No fastmath anywhere."),
     "fast": (
-        "Coverage, set-up and colour exactly as in exact. Depth along a span is stepped in "
-        "64-bit fixed point (32 fraction bits) from the plane's value at the span's start, "
-        "rounded to nearest: integer adds per pixel instead of a float product and "
-        "conversion. Depth then differs from exact by at most one unit where exact's "
-        "float32 product rounds differently, and only on planes of at most 24 bits "
-        "(wider planes keep exact's path). Stencil results differ only where such a "
-        "depth difference flips a depth test."),
+        "Coverage, set-up and colour exactly as in exact. On the span path of filled "
+        "triangles (every state but the alpha test and the polygon stipple, which go one "
+        "fragment at a time as in exact), depth is stepped in 64-bit fixed point (32 "
+        "fraction bits) from the plane's value at the span's start and rounded to nearest: "
+        "integer adds per pixel instead of a float product and conversion. Each pixel then "
+        "gets the depth unit nearest to the plane, which is within one unit of exact's "
+        "(exact follows llvmpipe's float32 product). Planes wider than 24 bits, points and "
+        "lines keep exact's path. Stencil results differ only where such a one-unit depth "
+        "difference flips a depth test."),
 }
 CODES = {"exact": EXACT, "fast": FAST}
 NAMES = {code: name for name, code in CODES.items()}

@@ -134,13 +134,14 @@ def _pixel_single(word, zq, sshift, smax, dshift, dmax_i, keep_bits, sfunc, refm
     return (word & keep_bits) | (ns << sshift) | (nd << dshift), ok
 
 
-@njit(cache=True)
-def depth_stencil_span(row, lo, hi, zrow, pzx, zlo, zhi, fp, dfunc, dwrite, ist, alive):
+@njit(cache=True, error_model='numpy')
+def depth_stencil_span(row, lo, hi, xs, zrow, pzx, zlo, zhi, fp, dfunc, dwrite, ist, alive):
     """Stencil test, depth test and the chosen stencil op for pixels lo..hi of one row.
 
     row: the plane's row (any unsigned dtype); zrow + pzx * i the depth at pixel i; fp from
     face_params; dfunc ALWAYS and dwrite 0 when depth testing is off. alive[i - lo] gets 1
-    where the fragment survives (an array of at least hi - lo + 1 entries).
+    where the fragment survives (an array of at least hi - lo + 1 entries). xs[k] is
+    float(lo + k) (AVX2 cannot convert 64-bit integers to floats in vectors).
 
     Exact profile: depth is zrow + pzx * i exactly as on the per-fragment path, so the same
     polygon gets the same depths whatever state is on (invariance, spec appendix A). The
@@ -170,7 +171,7 @@ def depth_stencil_span(row, lo, hi, zrow, pzx, zlo, zhi, fp, dfunc, dwrite, ist,
     z_b = zrow + pzx * hi
     if single == 0:
         for k in range(n):
-            zq = quantise_depth(min(max(zrow + pzx * (lo + k), zlo), zhi), dmax)
+            zq = quantise_depth(min(max(zrow + pzx * xs[k], zlo), zhi), dmax)
             seg[k], out[k] = _pixel(np.int64(seg[k]), zq, sshift, smax, dshift, dmax_i, keep_bits,
                                     sfunc, refm, vmask, wm, psf, pzf, pzp, dfunc, dwe)
         return
@@ -190,11 +191,11 @@ def depth_stencil_span(row, lo, hi, zrow, pzx, zlo, zhi, fp, dfunc, dwrite, ist,
     if dmax <= MAX_F32_DEPTH and zlo <= min(z_a, z_b) and max(z_a, z_b) <= zhi:
         dmax32 = np.float32(dmax)
         for k in range(n):
-            zq = np.int64(np.int32(np.rint(np.float32(zrow + pzx * (lo + k)) * dmax32)))
+            zq = np.int64(np.int32(np.rint(np.float32(zrow + pzx * xs[k]) * dmax32)))
             seg[k], out[k] = _pixel_single(np.int64(seg[k]), zq, sshift, smax, dshift, dmax_i, keep_bits,
                                            sfunc, refm, vmask, wm, cond, pone, dfunc, dwe)
         return
     for k in range(n):
-        zq = quantise_depth(min(max(zrow + pzx * (lo + k), zlo), zhi), dmax)
+        zq = quantise_depth(min(max(zrow + pzx * xs[k], zlo), zhi), dmax)
         seg[k], out[k] = _pixel_single(np.int64(seg[k]), zq, sshift, smax, dshift, dmax_i, keep_bits,
                                        sfunc, refm, vmask, wm, cond, pone, dfunc, dwe)

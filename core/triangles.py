@@ -22,6 +22,7 @@ from . import codes as C
 from . import state as S
 from .clip import (ALL_PLANES, MAX_CLIP_VERTS, clip_polygon_user, guard_band, load_vertex, outcode_user,
                    near_far_zmin, to_window, user_planes)
+from .color_span import color_span
 from .fragment import color_update, quantise_depth, shade_fragment
 from .span import depth_stencil_span, face_params
 from .texture import texture_fog_fragment
@@ -102,9 +103,12 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
     two_sided = ist[S.I_TWO_SIDED_COLOR] != 0 and k >= 8
     rhw_col = ist[S.I_RHW_COL] if ist[S.I_RHW_COL] < k else -1
 
+    # Helper arguments typed int64, never a literal (0, 1): Numba would compile a helper
+    # once more for each literal type it is first passed (Literal[0], Literal[1], int64).
+    zero = np.int64(0)
     for t in range(m):
         c_and = ALL_PLANES
-        c_or = 0
+        c_or = zero
         for v in range(3):
             idx = tris[t, v]
             load_vertex(poly, v, clip, attrs, idx)
@@ -163,7 +167,7 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
             for a in range(k):
                 flat_attr[a] = attrs[pv, src[a]]
         for v in range(1, nv - 1):
-            a0, a1, a2 = 0, v, v + 1
+            a0, a1, a2 = zero, v, v + 1
             area2 = (fx[a1] - fx[a0]) * (fy[a2] - fy[a0]) - (fx[a2] - fx[a0]) * (fy[a1] - fy[a0])
             if area2 == 0:
                 continue
@@ -214,7 +218,7 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
                 det = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
             inv_det = 1.0 / det
             row = tri_f[count]
-            _plane(0, win[p0, 2], win[p1, 2], win[p2, 2], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
+            _plane(zero, win[p0, 2], win[p1, 2], win[p2, 2], x0, y0, x1, y1, x2, y2, inv_det, cen, row, zero)
             if offset_on:
                 # Polygon offset: factor * max(|dz/dx|, |dz/dy|) + units * r (one depth unit).
                 mslope = max(abs(row[1]), abs(row[2]))
@@ -227,28 +231,37 @@ def setup_triangles(clip, attrs, tris, prov, ist, fst):
                     row[6 + 3 * a] = flat_attr[a]
                     row[7 + 3 * a] = 0.0
                     row[8 + 3 * a] = 0.0
-            elif flat:
-                # Flat colours with smooth texture/fog coordinates: the flat value c is
-                # stored as the plane c/w, which the rasterizer's 1/w divides back out.
-                _plane(1, win[p0, 3], win[p1, 3], win[p2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
+            else:
+                # Perspective-correct attributes: interpolate a/w and 1/w linearly in the
+                # window. Flat colours (with smooth texture/fog coordinates): the flat value
+                # c is stored as the plane c/w, which the rasterizer's 1/w divides back out.
+                _plane(zero + 1, win[p0, 3], win[p1, 3], win[p2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row,
+                       zero)
                 for a in range(k):
-                    if a < smooth_from:
+                    if flat and a < smooth_from:
                         row[6 + 3 * a] = flat_attr[a] * row[3]
                         row[7 + 3 * a] = flat_attr[a] * row[4]
                         row[8 + 3 * a] = flat_attr[a] * row[5]
                     else:
                         c = 4 + src[a]
                         _plane(2 + a, poly[p0, c] * win[p0, 3], poly[p1, c] * win[p1, 3],
-                               poly[p2, c] * win[p2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
-            else:
-                # Perspective-correct attributes: interpolate a/w and 1/w linearly in the window.
-                _plane(1, win[p0, 3], win[p1, 3], win[p2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
-                for a in range(k):
-                    c = 4 + src[a]
-                    _plane(2 + a, poly[p0, c] * win[p0, 3], poly[p1, c] * win[p1, 3],
-                           poly[p2, c] * win[p2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, 0)
+                               poly[p2, c] * win[p2, 3], x0, y0, x1, y1, x2, y2, inv_det, cen, row, zero)
             count += 1
     return tri_i, tri_f, count
+
+
+@njit(cache=True)
+def bounding_pixels(tri_i, count, sub):
+    """Half the bounding-box area of records [0, count), in pixels: an estimate of what
+    they cover, which decides whether threads pay (one pass, no temporaries)."""
+    total = 0.0
+    for t in range(count):
+        x0, y0, x1, y1, x2, y2 = (tri_i[t, T_X0], tri_i[t, T_Y0], tri_i[t, T_X1], tri_i[t, T_Y1],
+                                  tri_i[t, T_X2], tri_i[t, T_Y2])
+        w = max(x0, max(x1, x2)) - min(x0, min(x1, x2))
+        h = max(y0, max(y1, y2)) - min(y0, min(y1, y2))
+        total += float(w) * float(h)
+    return total * 0.5 / float(np.int64(1) << (2 * sub))
 
 
 @njit(cache=True)
@@ -275,6 +288,11 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
     that reaches the colour path (the spec places them before the alpha test; no other
     stage before colour reads the colour). State is read once into locals: stores to the
     buffers could otherwise alias the state vectors and force reloads per pixel.
+
+    tex None says that the draw uses none of texturing, fog, the alpha test and the
+    polygon stipple. Numba then compiles a version without those paths (it prunes the
+    `tex is not None` branches by type), so a scene that never uses them never waits
+    for them to compile.
     """
     sub = ist[S.I_SUBPIXEL_BITS]
     one_i = np.int64(1) << sub
@@ -289,6 +307,10 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
     dmax = float(dmax_i)
     zlo = max(min(fst[S.F_DEPTH_NEAR], fst[S.F_DEPTH_FAR]), 0.0)
     zhi = min(max(fst[S.F_DEPTH_NEAR], fst[S.F_DEPTH_FAR]), 1.0)
+    if ist[S.I_OFFSET_FILL] != 0 and ist[S.I_DEPTH_CLAMP] == 0:
+        # GL 1.x 3.5.5: offset depth is limited to [0, 1], not to the depth range (Mesa
+        # agrees), so an offset can move a polygon out of a narrow or degenerate range.
+        zlo, zhi = 0.0, 1.0
     stencil_on = ist[S.I_STENCIL_TEST] != 0 and sbits > 0
     depth_on = ist[S.I_DEPTH_TEST] != 0 and dbits > 0
     ds_on = stencil_on or depth_on
@@ -316,10 +338,14 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
     front = face_params(ist, False)
     back = face_params(ist, True)
     alive = np.zeros(max(rx1 - rx0, 1), np.int64)
+    xs = np.arange(max(rx1, 1)).astype(np.float64)     # pixel index i as a float (span.py)
     attr = np.zeros(max(k, 4))
     shade_tex = ist[S.I_TEXTURE] != 0 or ist[S.I_FOG] != 0
     tex_out = np.zeros(4)
     tex_tmp = np.zeros(4)
+    # Colour without blending, logic op, texturing or fog, on every channel: color_span.
+    plain_color = (not blend and logic < 0 and (cmask == 7 or cmask == 15) and k >= 4
+                   and (tex is None or not shade_tex))
     for t in range(count):
         X0 = tri_i[t, T_X0]
         Y0 = tri_i[t, T_Y0]
@@ -370,7 +396,7 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
                 continue
             zrow = pz0 + pzy * j
             wrow = pw0 + pwy * j
-            if one_by_one:
+            if tex is not None and one_by_one:
                 smask = srows[j & 31]
                 for i in range(lo, hi + 1):
                     if (smask >> (i & 31)) & 1 == 0:
@@ -388,8 +414,11 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
                                    is_back, ist, fst, color, ds)
                 continue
             if ds_on:
-                depth_stencil_span(ds[j], lo, hi, zrow, pzx, zlo, zhi, fp, dfunc, dwrite, ist, alive)
+                depth_stencil_span(ds[j], lo, hi, xs[lo:hi + 1], zrow, pzx, zlo, zhi, fp, dfunc, dwrite, ist, alive)
             if cmask == 0:
+                continue
+            if plain_color:
+                color_span(color[j], lo, hi, xs[lo:hi + 1], j, tri_f[t], wrow, pwx, alive, ds_on, cmask == 15)
                 continue
             for i in range(lo, hi + 1):
                 if ds_on and alive[i - lo] == 0:
@@ -399,7 +428,7 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
                     b3 = 6 + 3 * a
                     attr[a] = (tri_f[t, b3] + tri_f[t, b3 + 1] * i + tri_f[t, b3 + 2] * j) * w_
                 r, g, b, a_ = attr[0], attr[1], attr[2], attr[3]
-                if shade_tex:
+                if tex is not None and shade_tex:
                     r, g, b, a_ = texture_fog_fragment(i, j, tri_f, t, attr, r, g, b, a_, ist, fst,
                                                        tex, tex_levels, tex_out, tex_tmp)
                 color_update(color, j, i, r, g, b, a_, cmask, blend,

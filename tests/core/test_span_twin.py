@@ -50,7 +50,8 @@ def test_span_matches_per_fragment_steps(fmt):
         ps = _state(fmt, sfunc, ops, min(ref, smax), vmask, wmask)
         row = words.copy()
         alive = np.zeros(n, np.int64)
-        depth_stencil_span(row, 0, n - 1, z, 0.0, 0.0, 1.0, face_params(ps.i, False), dfunc, True, ps.i, alive)
+        depth_stencil_span(row, 0, n - 1, np.arange(n, dtype=np.float64), z, 0.0, 0.0, 1.0,
+                           face_params(ps.i, False), dfunc, True, ps.i, alive)
         fp = face_params(ps.i, False)
         for k in range(n):
             want, ok = depth_stencil_update(
@@ -72,7 +73,8 @@ def _span_depths(profile, zrow, pzx, n, zlo=0.0, zhi=1.0, fmt=formats.D24S8):
     ps.i[S.I_PROFILE] = profile
     row = np.zeros(n, fmt.dtype)
     alive = np.zeros(n, np.int64)
-    depth_stencil_span(row, 0, n - 1, zrow, pzx, zlo, zhi, face_params(ps.i, False), C.ALWAYS, True, ps.i, alive)
+    depth_stencil_span(row, 0, n - 1, np.arange(n, dtype=np.float64), zrow, pzx, zlo, zhi,
+                       face_params(ps.i, False), C.ALWAYS, True, ps.i, alive)
     assert alive.all()
     if fmt.stencil_bits:
         assert ((row.astype(np.int64) >> fmt.stencil_shift) == 1).all()

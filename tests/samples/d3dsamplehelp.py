@@ -11,6 +11,7 @@ import sys
 import numpy as np
 import pytest
 
+from core import compile_notice
 from d3demu import (DD_OK, DDLOCK_READONLY, DDLOCK_WAIT, DDPF_STENCILBUFFER, DDSURFACEDESC2,
                     present, sizeof)
 
@@ -118,14 +119,17 @@ def run_frame(name, width, height, argv=(), **settings):
 
 
 def run_program(name, tmp_path, *argv):
-    """`python samples/<name>.py argv...` as a separate process in tmp_path; (stdout, stderr)."""
+    """`python samples/<name>.py argv...` as a separate process in tmp_path; (stdout, stderr).
+    stderr without core's compile notice, which depends on the kernel cache, not the program."""
     env = dict(os.environ)
     for key in ("GLEMU_FRAMES", "GLEMU_OUTPUT", "GLEMU_QUIET"):
         env.pop(key, None)
     proc = subprocess.run([sys.executable, str(SAMPLES / f"{name}.py"), *argv], cwd=tmp_path,
                           env=env, capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stderr
-    return proc.stdout, proc.stderr
+    stderr = "".join(line for line in proc.stderr.splitlines(keepends=True)
+                     if line.rstrip("\n") != compile_notice.MESSAGE)
+    return proc.stdout, stderr
 
 
 def matrix_array(m):
