@@ -8,12 +8,15 @@ Measured at 640x480 with RGBA8 colour and D24S8 depth/stencil:
       (GL_LEQUAL, so every pass passes), glStencilOp(KEEP, KEEP, INCR); Mpixel/s.
   (b) depth+stencil vs depth-only full-screen passes (colour writes off), the seed's claim
       that stencil is free when one already depth-tests: time(depth+stencil) / time(depth).
+  (e) colour passes: full-screen Gouraud-shaded quads, depth test on (GL_LEQUAL), colour
+      written, no blending; Mpixel/s (what every lit sample's fill costs).
   (c) 10k small triangles (~10 pixels each) in one glBegin(GL_TRIANGLES), and the same
       triangles as 1000 glBegin/glEnd blocks of 10 (classic programs draw like that);
       triangles/s, including each API's per-call cost (PyOpenGL for Mesa).
   (d) glemu start-up in a fresh process: import + context + first draw + glFinish, cold
       (empty NUMBA_CACHE_DIR) and warm (the same directory, populated).
 
+glemu is measured once per precision profile (core/profiles.py), each in its own process.
 PyOpenGL binds its driver once per process, so every implementation is measured in its
 own subprocess (GALLIUM_DRIVER=llvmpipe / softpipe); the parent prints one table. Each
 figure is the best of several repetitions after an untimed warm-up, timed between
@@ -28,6 +31,8 @@ import sys
 import tempfile
 import time
 import types
+
+from trade_report import cpu
 
 W, H = 640, 480
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -52,13 +57,14 @@ def mesa_context():
     return ns, (ctx, buf)
 
 
-def glemu_context():
+def glemu_context(profile):
     sys.path.insert(0, ROOT)
     import glemu
     from glemu import context
     c = context.create_context(W, H, alpha_bits=8, depth_bits=24, stencil_bits=8)
     context.make_current(c)
-    glemu.renderer = "glemu"
+    glemu.set_profile(profile)
+    glemu.renderer = f"glemu {profile}"
     return glemu, c
 
 
@@ -126,6 +132,26 @@ def fullscreen_passes(gl, passes, reps):
     return best[True], best[False]
 
 
+def colour_passes(gl, passes, reps):
+    """Seconds per full-screen Gouraud-shaded pass, depth test on (LEQUAL), colour written."""
+    setup_window(gl)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glDepthFunc(gl.GL_LEQUAL)
+    gl.glShadeModel(gl.GL_SMOOTH)
+
+    def run():
+        for _ in range(passes):
+            gl.glBegin(gl.GL_QUADS)
+            for (x, y), rgb in zip(((0, 0), (W, 0), (W, H), (0, H)), ((1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1))):
+                gl.glColor3f(*rgb)
+                gl.glVertex3f(x, y, 0.25)
+            gl.glEnd()
+
+    t = min(timed(gl, run, 1) for _ in range(reps)) / passes
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    return t
+
+
 def small_triangles(n, seed=1):
     """n triangles of about 10 pixels each, spread over the window (x, y, z per vertex)."""
     import random
@@ -172,6 +198,7 @@ def run_suite(gl, quick):
     out["stencil_mpix"] = W * H / t_st / 1e6
     out["depth_only_mpix"] = W * H / t_z / 1e6
     out["depth_stencil_over_depth"] = t_st / t_z
+    out["colour_mpix"] = W * H / colour_passes(gl, passes, reps) / 1e6
     tris = small_triangles(ntris)
     out["tris_one_block"] = triangles_per_second(gl, tris, reps, block=len(tris))
     out["tris_blocks_of_10"] = triangles_per_second(gl, tris, reps, block=10)
@@ -181,8 +208,8 @@ def run_suite(gl, quick):
 
 # ---- workers (run in subprocesses) ----------------------------------------------------
 def worker(kind, quick):
-    if kind == "glemu":
-        gl, keep = glemu_context()
+    if kind.startswith("glemu:"):
+        gl, keep = glemu_context(kind.split(":", 1)[1])
     else:
         gl, keep = mesa_context()
     res = run_suite(gl, quick)
@@ -273,7 +300,10 @@ def main():
         worker(args.worker, args.quick)
         return
 
-    kinds = ["llvmpipe", "softpipe"] + ([] if args.no_glemu else ["glemu"])
+    sys.path.insert(0, ROOT)
+    from core.profiles import CODES
+    glemus = [] if args.no_glemu else [f"glemu:{p}" for p in CODES]
+    kinds = ["llvmpipe", "softpipe"] + glemus
     res = {}
     for k in kinds:
         print(f"measuring {k} ...", file=sys.stderr, flush=True)
@@ -286,7 +316,7 @@ def main():
         except Exception as e:  # report, do not hide the other figures
             print(f"[start-up failed: {e}]", file=sys.stderr)
 
-    g, lp, sp = res.get("glemu"), res.get("llvmpipe"), res.get("softpipe")
+    lp, sp = res.get("llvmpipe"), res.get("softpipe")
 
     def val(r, key):
         return None if r is None else r.get(key)
@@ -294,7 +324,8 @@ def main():
     def ratio(a, b):
         return None if a is None or b is None else a / b
 
-    print(f"\nstencil benchmark, {W}x{H} RGBA8 + D24S8, {os.cpu_count()} CPUs"
+    model, simd = cpu()
+    print(f"\nstencil benchmark, {W}x{H} RGBA8 + D24S8, {model} ({simd}), {os.cpu_count()} CPUs"
           f"{', quick' if args.quick else ''}; LP_NUM_THREADS={os.environ.get('LP_NUM_THREADS', 'default')}")
     for name, r in (("llvmpipe", lp), ("softpipe", sp)):
         if r:
@@ -303,20 +334,27 @@ def main():
         ("(a) stencil INCR passes, colour off", "stencil_mpix", " Mpix/s"),
         ("(b) depth-only passes, colour off", "depth_only_mpix", " Mpix/s"),
         ("(b) time depth+stencil / depth-only", "depth_stencil_over_depth", ""),
+        ("(e) colour passes, depth test on", "colour_mpix", " Mpix/s"),
         ("(c) small tris, one glBegin", "tris_one_block", " tri/s"),
         ("(c) small tris, glBegin per 10", "tris_blocks_of_10", " tri/s"),
     ]
-    hdr = f"{'':38}{'glemu':>14}{'llvmpipe':>16}{'softpipe':>16}{'glemu/llvmpipe':>16}{'glemu/softpipe':>16}"
+    names = [k.replace(":", " ") for k in glemus] + ["llvmpipe", "softpipe"]
+    hdr = f"{'':38}" + "".join(f"{n:>16}" for n in names)
+    hdr += "".join(f"{'x llvmpipe':>12}{'x softpipe':>12}" for _ in glemus)
     print(hdr)
     print("-" * len(hdr))
     for label, key, unit in rows:
-        a, b, c = val(g, key), val(lp, key), val(sp, key)
         own = key == "depth_stencil_over_depth"   # already a ratio within each implementation
-        print(f"{label:38}{fmt(a, unit):>14}{fmt(b, unit):>16}{fmt(c, unit):>16}"
-              f"{fmt(None if own else ratio(a, b)):>16}{fmt(None if own else ratio(a, c)):>16}")
-    ntris = val(lp, "ntris") or val(g, "ntris")
+        vals = [val(res.get(k), key) for k in glemus] + [val(lp, key), val(sp, key)]
+        line = f"{label:38}" + "".join(f"{fmt(v, unit):>16}" for v in vals)
+        for k in glemus:
+            a = val(res.get(k), key)
+            for ref in (lp, sp):
+                line += f"{fmt(None if own else ratio(a, val(ref, key))):>12}"
+        print(line)
+    ntris = val(lp, "ntris") or next((val(res.get(k), "ntris") for k in glemus if res.get(k)), None)
     print(f"(ratios of rates: above 1 means glemu is faster; (b) ratio near 1 means stencil is free;"
-          f" (c) used {ntris} triangles of ~10 px)")
+          f" (c) used {ntris} triangles of ~10 px; numba threads: the default, {os.cpu_count()})")
     if su:
         print("(d) glemu start-up (fresh process: import + context + first draw)")
         for k in ("cold", "warm"):
