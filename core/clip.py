@@ -194,8 +194,12 @@ def clip_polygon(poly, nv, tmp, gx, gy, zmin, codes_or):
 
 @njit(cache=True)
 def to_window(v, fst):
-    """Perspective divide and viewport: (x_win, y_win, z_win, 1/w) in storage coordinates."""
-    inv_w = 1.0 / v[3]
+    """Perspective divide and viewport: (x_win, y_win, z_win, 1/w) in storage coordinates.
+
+    The one vertex with w = 0 that clipping keeps is the eye point (0, 0, 0, 0), on every
+    plane at once. It has no window position: NaN, which every caller drops (a primitive
+    through the eye is seen edge-on and covers nothing), where 1/0 raised ZeroDivisionError."""
+    inv_w = 1.0 / v[3] if v[3] != 0.0 else np.nan
     xn = v[0] * inv_w
     yn = v[1] * inv_w
     zn = v[2] * inv_w

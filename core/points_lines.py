@@ -21,7 +21,9 @@ t/w, q/w planes change only along its major axis, like its colours: every fragme
 major-axis column (of a wide line too) takes the value at the line's point in that column
 (measured against llvmpipe: near texel edges it agrees with this and not with projecting
 the pixel onto the line), and s = (s/w) / (q/w) stays perspective-correct. Untextured,
-unfogged points and lines skip all of it (a branch on uniform state per fragment).
+unfogged points and lines skip all of it (a branch on uniform state per fragment); a
+caller may pass tex None for them, and Numba then compiles a version of the kernel without
+those paths (it prunes the `tex is not None` branches by type).
 
 Line stipple (spec 3.4.2) counts as Mesa does (see draw_lines): whole pixels of each
 segment's major extent, restarting with each primitive.
@@ -50,6 +52,15 @@ def _quantise_depth(z, ist, fst):
     return quantise_depth(z, dmax)
 
 
+@njit(cache=True, inline="always")
+def _call_constants():
+    """Row 0 and "not a back face" typed int64 and bool. A literal argument (0, False) has
+    Numba compile the callee again for the type Literal[0] or Literal[False]: the helpers
+    the kernels share with the triangle rasterizer (shade_fragment, texture_fog_fragment,
+    load_vertex) then compile twice, seconds each on a first run."""
+    return np.int64(0), np.bool_(False)
+
+
 @njit(cache=True)
 def draw_points(clip, attrs, idx, ist, fst, color, ds, tex, tex_levels):
     k = attrs.shape[1]
@@ -72,12 +83,15 @@ def draw_points(clip, attrs, idx, ist, fst, color, ds, tex, tex_levels):
     tex_tmp = np.zeros(4)
     pgx, pgy = (1.0, 1.0) if ist[S.I_POINT_CLIP_XY] != 0 else guard_band(fst)
     tie_high = ist[S.I_TIE_HIGH] != 0
+    zero, is_back = _call_constants()
     for p in range(idx.shape[0]):
         v = clip[idx[p]]
         # A point outside the view volume or a user clip plane is discarded whole.
         if outcode_user(v, pgx, pgy, zmin, up) != 0:
             continue
         xw, yw, zw, iw = to_window(v, fst)
+        if not (xw == xw and yw == yw and zw == zw):
+            continue    # the eye point (0, 0, 0, 0) passes every clip plane but has no position
         # Snapped to the subpixel grid like triangle vertices, so 24.99999 counts as 25.
         u = np.rint(xw * one) / one - cen
         w = np.rint(yw * one) / one - cen
@@ -94,16 +108,16 @@ def draw_points(clip, attrs, idx, ist, fst, color, ds, tex, tex_levels):
         zq = _quantise_depth(zw + units * r_unit, ist, fst)
         for a in range(k):
             col[a] = attrs[idx[p], a]
-        if shade_tex:
+        if tex is not None and shade_tex:
             for a in range(k):
                 planes[0, 6 + 3 * a] = col[a]
         r, g, b, al = col[0], col[1], col[2], col[3]
         for j in range(max(j0, ry0), min(j0 + size, ry1)):
             for i in range(max(i0, rx0), min(i0 + size, rx1)):
-                if shade_tex:
-                    r, g, b, al = texture_fog_fragment(i, j, planes, 0, col, col[0], col[1], col[2], col[3],
+                if tex is not None and shade_tex:
+                    r, g, b, al = texture_fog_fragment(i, j, planes, zero, col, col[0], col[1], col[2], col[3],
                                                        ist, fst, tex, tex_levels, tex_out, tex_tmp)
-                shade_fragment(i, j, zq, r, g, b, al, False, ist, fst, color, ds)
+                shade_fragment(i, j, zq, r, g, b, al, is_back, ist, fst, color, ds)
 
 
 @njit(cache=True)
@@ -206,6 +220,7 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
     sfactor = max(np.int64(1), ist[S.I_LINE_STIPPLE_FACTOR])
     spattern = ist[S.I_LINE_STIPPLE_PATTERN]
     counter = np.int64(0)
+    zero, is_back = _call_constants()
     for s in range(segs.shape[0]):
         ia = segs[s, 0]
         ib = segs[s, 1]
@@ -218,8 +233,8 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
         elif s == 0 or ia != segs[s - 1, 1]:
             counter = 0
         c0 = counter
-        load_vertex(ends, 0, clip, attrs, ia)
-        load_vertex(ends, 1, clip, attrs, ib)
+        load_vertex(ends, zero, clip, attrs, ia)
+        load_vertex(ends, zero + 1, clip, attrs, ib)
         va = ends[0]
         vb = ends[1]
         t0, t1 = 0.0, 1.0
@@ -274,7 +289,7 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
         if flat:
             for a in range(nflat):
                 col[a] = attrs[prov[s], a]
-        if shade_tex and ist[S.I_TEXTURE] != 0:
+        if tex is not None and shade_tex and ist[S.I_TEXTURE] != 0:
             _line_planes(planes, pa, pb, wa, wb, ua, va_, du, dv, ist[S.I_TEX_COL], k)
         for q in range(m1 - m0 + 1):
             # In the direction of travel: the stipple counter runs from the first vertex.
@@ -330,7 +345,7 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
                     i, j = n, m
                 if i < rx0 or i >= rx1 or j < ry0 or j >= ry1:
                     continue
-                if shade_tex:
-                    r, g, b, al = texture_fog_fragment(i, j, planes, 0, col, col[0], col[1], col[2], col[3],
+                if tex is not None and shade_tex:
+                    r, g, b, al = texture_fog_fragment(i, j, planes, zero, col, col[0], col[1], col[2], col[3],
                                                        ist, fst, tex, tex_levels, tex_out, tex_tmp)
-                shade_fragment(i, j, zq, r, g, b, al, False, ist, fst, color, ds)
+                shade_fragment(i, j, zq, r, g, b, al, is_back, ist, fst, color, ds)

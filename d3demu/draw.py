@@ -56,7 +56,10 @@ def clip_positions(verts, world, view, proj, vp):
     v = np.empty((n, 4))
     v[:, :3] = verts.position
     v[:, 3] = 1.0
-    return v @ (world @ view @ proj @ clip_volume_matrix(vp))
+    # NaN and infinite positions are the program's to give (inf * 0 is NaN): core drops the
+    # primitives they reach, so numpy's warnings about them do not reach the user.
+    with np.errstate(invalid="ignore", over="ignore"):
+        return v @ (world @ view @ proj @ clip_volume_matrix(vp))
 
 
 def eye_depth(verts, world, view):
@@ -65,7 +68,8 @@ def eye_depth(verts, world, view):
     v = np.empty((n, 4))
     v[:, :3] = verts.position
     v[:, 3] = 1.0
-    return (v @ (world @ view))[:, 2]
+    with np.errstate(invalid="ignore", over="ignore"):    # as clip_positions
+        return (v @ (world @ view))[:, 2]
 
 
 def transformed_positions(verts, depth_test):

@@ -73,7 +73,10 @@ def glPopMatrix(st):
 
 
 def mult(st, m):
-    st.set_matrix(st.matrix() @ m)
+    # A NaN or infinite argument (glScalef(inf, ...)) is the program's to give: inf * 0 in
+    # the product is NaN, which the vertices then carry and core drops; no numpy warning.
+    with np.errstate(invalid="ignore", over="ignore"):
+        st.set_matrix(st.matrix() @ m)
 
 
 @gl_call(kind="transform")
