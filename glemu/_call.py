@@ -48,10 +48,15 @@ def gl_call(kind="state", in_begin=False, immediate=False):
     being compiled (spec 5.4); every other call is then recorded into the list."""
     def wrap(fn):
         name = fn.__name__
+        step_call = name in STEP_CALLS
+        state_kind, read_kind = kind == "state", kind == "read"
 
         @functools.wraps(fn)
         def call(*args):
-            st = current_state(name, args)
+            ctx = context._current          # context.current(), without the call
+            if ctx is None:
+                raise GLError(E.GL_INVALID_OPERATION, name + " (no current GL context)", args)
+            st = ctx.state
             if st.list_ops is not None and not immediate and not st.replaying:
                 st.list_ops.append(("call", call, args))
                 if st.list_compiling[1] != E.GL_COMPILE_AND_EXECUTE:
@@ -59,22 +64,19 @@ def gl_call(kind="state", in_begin=False, immediate=False):
                 # Executed as well: what it calls in turn is not recorded a second time.
                 st.replaying += 1
                 try:
-                    return run(st, args)
+                    return call(*args)      # replaying: runs it without recording again
                 finally:
                     st.replaying -= 1
-            return run(st, args)
-
-        def run(st, args):
             if st.begin_mode is not None and not in_begin:
                 record_error(st, E.GL_INVALID_OPERATION, name, args)
                 return None
-            if kind == "state":
+            if state_kind:
                 st.changed()
-            elif kind == "read":
+            elif read_kind:
                 st.flush()
             try:
                 result = fn(st, *args)
-                if st.steps is not None and name in STEP_CALLS and not st.replaying:
+                if step_call and st.steps is not None and not st.replaying:
                     st.record_step(name)
                 return result
             except Fail as f:

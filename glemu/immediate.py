@@ -1,8 +1,12 @@
 """glBegin/glEnd, current vertex attributes, glRect.
 
-Vertices are collected in Python lists (one append per call: the C API is per vertex
-too) and become one numpy batch at glEnd, where they are transformed and decomposed into
-core's primitives with the spec's provoking vertices (GL 1.5 table 2.6).
+Vertices are collected in Python lists (a few appends per call: the C API is per vertex
+too): the positions flat (x, y, z, w, x, y, ...), the current colour, normal and texture
+coordinates by reference. The lists run on over consecutive primitives until the pending
+batch is flushed (GLState.flush then starts new ones): a primitive is rows vstart.. of
+them. glEnd decomposes it into core's primitives with the spec's provoking vertices
+(GL 1.5 table 2.6) and queues it (GLState.submit); the flush turns all queued rows into
+numpy arrays at once and transforms them.
 """
 import functools
 
@@ -10,7 +14,8 @@ import numpy as np
 
 from . import context
 from . import enums as E
-from ._call import Fail, check_enum, gl_call, recording
+from ._call import Fail, gl_call, recording
+from .polygon import edge_masks
 
 _PRIMITIVES = (E.GL_POINTS, E.GL_LINES, E.GL_LINE_LOOP, E.GL_LINE_STRIP, E.GL_TRIANGLES,
                E.GL_TRIANGLE_STRIP, E.GL_TRIANGLE_FAN, E.GL_QUADS, E.GL_QUAD_STRIP, E.GL_POLYGON)
@@ -26,6 +31,17 @@ def decompose(mode, n):
     idx.flags.writeable = False
     prov.flags.writeable = False
     return kind, idx, prov
+
+
+@functools.lru_cache(maxsize=512)
+def _primitive(mode, n):
+    """decompose(mode, n) and what glEnd adds to it, in one cached look-up: (kind, indices,
+    provoking, edge masks with every edge flag TRUE (triangles; else None), GL_QUADS
+    placement for glemu/quads.py (else None))."""
+    kind, idx, prov = decompose(mode, n)
+    edges = edge_masks(mode, n, idx, None) if kind == "triangles" else None
+    quads = ((0, len(idx), 0, n, False),) if mode == E.GL_QUADS else None
+    return kind, idx, prov, edges, quads
 
 
 def _decompose(mode, n):
@@ -84,12 +100,10 @@ def _decompose(mode, n):
 
 @gl_call(kind="transform")
 def glBegin(st, mode):
-    check_enum(mode, _PRIMITIVES)
+    if mode not in _PRIMITIVES:     # check_enum, inlined
+        raise Fail(E.GL_INVALID_ENUM)
     st.begin_mode = mode
-    st.verts = []
-    st.vcolors = []
-    st.vnormals = []
-    st.vtexcoords = []
+    st.vstart = len(st.vcolors)  # this primitive's first row in st.verts (x 4), st.vcolors, ...
     st.vedges = []
     st.material_runs = None      # glMaterial inside this glBegin/glEnd (glemu/lighting.py)
 
@@ -101,40 +115,39 @@ def glEnd(st):
         raise Fail(E.GL_INVALID_OPERATION)
     st.begin_mode = None
     verts, colors, normals, texcoords = st.verts, st.vcolors, st.vnormals, st.vtexcoords
-    flags = st.vedges
-    st.verts, st.vcolors, st.vnormals, st.vtexcoords, st.vedges = [], [], [], [], []
-    n = len(verts)
-    if n == 0:
-        st.material_runs = None
-        return
-    kind, idx, prov = decompose(mode, n)
-    if len(idx) == 0:
-        st.material_runs = None
-        return
-    edges = None
-    if kind == "triangles":
-        # Which triangle edges are polygon edges, for glPolygonMode (glemu/polygon.py).
-        from .polygon import edge_masks
-        edges = edge_masks(mode, n, idx, None if all(flags) else flags)
+    start = st.vstart
+    n = len(colors) - start
     runs = st.material_runs
-    st.material_runs = None
-    quads = [(0, len(idx), 0, n, False)] if mode == E.GL_QUADS else None
+    if runs is not None:
+        st.material_runs = None
+    if n == 0:
+        return
+    kind, idx, prov, edges, quads = _primitive(mode, n)
+    if len(idx) == 0:
+        # Too few vertices for one primitive: nothing is drawn, the rows are dropped.
+        del verts[4 * start:], colors[start:], normals[start:], texcoords[start:]
+        return
+    if edges is not None and not all(st.vedges):
+        # Which triangle edges are polygon edges, for glPolygonMode (glemu/polygon.py).
+        edges = edge_masks(mode, n, idx, st.vedges)
     if runs is None:
-        st.submit(kind, verts, colors, normals, texcoords, idx, prov, edges=edges, quads=quads)
+        st.submit(kind, verts, colors, normals, texcoords, idx, prov, edges=edges, quads=quads,
+                  count=n, start=start)
         return
     # Materials changed inside: this primitive is lit run by run, alone in its batch (the
     # in-begin glMaterial flushed the batches before it).
     st.flush()
     st.pending_material_runs = runs
     try:
-        st.submit(kind, verts, colors, normals, texcoords, idx, prov, edges=edges, quads=quads)
+        st.submit(kind, verts, colors, normals, texcoords, idx, prov, edges=edges, quads=quads,
+                  count=n, start=start)
         st.flush()
     finally:
         st.pending_material_runs = None
 
 
 def _emit(x, y, z, w):
-    ctx = context.current()
+    ctx = context._current          # context.current(), without the call
     if ctx is None:
         return
     st = ctx.state
@@ -142,7 +155,7 @@ def _emit(x, y, z, w):
         return
     if st.begin_mode is None:
         return  # outside glBegin/glEnd a vertex has no effect
-    st.verts.append((x, y, z, w))
+    st.verts.extend((x, y, z, w))
     st.vcolors.append(st.color)
     st.vnormals.append(st.normal)
     st.vtexcoords.append(st.texcoord)
@@ -150,11 +163,36 @@ def _emit(x, y, z, w):
 
 
 def glVertex2f(x, y):
-    _emit(x, y, 0.0, 1.0)
+    # _emit's body, inlined in the two most frequent calls (a Python call per vertex less).
+    ctx = context._current
+    if ctx is None:
+        return
+    st = ctx.state
+    if st.list_ops is not None and recording(st, "vertex", (x, y, 0.0, 1.0)):
+        return
+    if st.begin_mode is None:
+        return
+    st.verts.extend((x, y, 0.0, 1.0))
+    st.vcolors.append(st.color)
+    st.vnormals.append(st.normal)
+    st.vtexcoords.append(st.texcoord)
+    st.vedges.append(st.edge_flag)
 
 
 def glVertex3f(x, y, z):
-    _emit(x, y, z, 1.0)
+    ctx = context._current          # as glVertex2f: _emit inlined
+    if ctx is None:
+        return
+    st = ctx.state
+    if st.list_ops is not None and recording(st, "vertex", (x, y, z, 1.0)):
+        return
+    if st.begin_mode is None:
+        return
+    st.verts.extend((x, y, z, 1.0))
+    st.vcolors.append(st.color)
+    st.vnormals.append(st.normal)
+    st.vtexcoords.append(st.texcoord)
+    st.vedges.append(st.edge_flag)
 
 
 def glVertex4f(x, y, z, w):

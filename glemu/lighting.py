@@ -258,7 +258,7 @@ def _set_material(st, face, pname, params, integer=False):
             # The primitive's vertices so far keep the material current until now.
             runs = st.material_runs = [(0, _snapshot(lm))]
         _apply_material(lm, face, pname, params, integer)
-        n = len(st.verts)
+        n = len(st.vcolors) - st.vstart      # vertices of this primitive so far (glemu/immediate.py)
         if runs[-1][0] == n:
             runs[-1] = (n, _snapshot(lm))
         else:

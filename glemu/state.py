@@ -5,6 +5,9 @@ The GL-named state lives here; `pipeline_state()` derives core's state vectors f
 Immediate-mode primitives drawn under unchanged state are merged into one pending batch,
 flushed when state changes or a result is read.
 """
+from itertools import accumulate, repeat
+from operator import is_, itemgetter
+
 import numpy as np
 
 from core import codes as C
@@ -168,6 +171,7 @@ class GLState:
         self.vnormals = []
         self.vtexcoords = []
         self.vedges = []
+        self.vstart = 0
         # Pending batch: lists of (kind, clip, attrs, indices, provoking).
         self._pending = []
         self._pending_kind = None
@@ -175,6 +179,9 @@ class GLState:
         self._mvp_of = (None, None)
         self._mvp = None
         self._pending_vertices = 0
+        self._pending_quads = False   # a pending batch has GL_QUADS (glemu/quads.py)
+        self._texture_identity = (None, True)   # (texture matrix, whether it is the identity)
+        self._submit_flags = (None,)            # (pipeline state, what submit reads of it)
 
     # --- derived core state -------------------------------------------------------------
     def changed(self):
@@ -317,42 +324,73 @@ class GLState:
         m = self.stacks[E.GL_MODELVIEW][-1]
         if self._mvp_of[0] is not p or self._mvp_of[1] is not m:
             self._mvp_of = (p, m)
-            self._mvp = p @ m
+            with np.errstate(invalid="ignore", over="ignore"):   # a non-finite matrix: see matrices.mult
+                self._mvp = p @ m
         return self._mvp
 
     # --- batches -------------------------------------------------------------------------
-    def submit(self, kind, verts, colors, normals, texcoords, indices, provoking, edges=None, quads=None):
-        """Queue one glBegin/glEnd's vertices with the matrices they go through: lists of
-        tuples from immediate mode, or arrays from a compiled display list. edges: for
-        triangles, the per-triangle masks of polygon edges (glemu/polygon.py), None: all.
-        quads: where GL_QUADS primitives lie among the triangles (glemu/quads.py).
+    def submit(self, kind, verts, colors, normals, texcoords, indices, provoking, edges=None, quads=None,
+               count=None, start=None):
+        """Queue one primitive's vertices with the matrices they go through: arrays (display
+        lists, vertex arrays, evaluators), or with `start`, rows start..start + count of
+        immediate mode's lists (glemu/immediate.py: verts flat, x, y, z, w per vertex, the
+        others of tuples), which consecutive primitives share. edges: for triangles, the
+        per-triangle masks of polygon edges (glemu/polygon.py), None: all. quads: where
+        GL_QUADS primitives lie among the triangles (glemu/quads.py).
 
         Consecutive primitives of one kind are drawn together at the next flush, which
         turns all their vertices into arrays and transforms them at once: per primitive,
         numpy's call overhead would cost more than drawing a small quad."""
+        if count is None:
+            count = len(verts)
         if self._pending_kind is not None and self._pending_kind != kind:
             self.flush()
-        if self.pipeline_state().i[S.I_CLIP_PLANES]:
+        ps = self._pipeline
+        if ps is None:
+            ps = self.pipeline_state()
+        if self._submit_flags[0] is not ps:
+            # What follows depends on enables, read once per pipeline state (glEnable and
+            # glDisable, like every state change, make a new one).
+            en = self.enabled
+            self._submit_flags = (ps, bool(ps.i[_I_CLIP_PLANES]),
+                                  en[_GEN_S] or en[_GEN_T] or en[_GEN_R] or en[_GEN_Q],
+                                  en[_TEXTURE_2D] or en[_TEXTURE_1D])
+        _, clip_planes, texgen_on, texture_on = self._submit_flags
+        if clip_planes:
             # User planes are mapped to clip space by one projection per flush.
             proj = self.stacks[E.GL_PROJECTION][-1]
             if self._pending and self._clip_projection is not proj:
                 self.flush()
             self._clip_projection = proj
         self._pending_kind = kind
-        if self.enabled[E.GL_TEXTURE_GEN_S] or self.enabled[E.GL_TEXTURE_GEN_T] or \
-                self.enabled[E.GL_TEXTURE_GEN_R] or self.enabled[E.GL_TEXTURE_GEN_Q]:
+        if texgen_on:
             from . import texgen     # generated coordinates replace the current ones (2.10.4)
-            texcoords = texgen.generate(self, verts, normals, texcoords, self.stacks[E.GL_MODELVIEW][-1],
-                                        texgen.generating(self))
-        if (self.enabled[E.GL_TEXTURE_2D] or self.enabled[E.GL_TEXTURE_1D]) and \
-                getattr(self, "render_mode", E.GL_RENDER) == E.GL_RENDER:
-            tm = self.stacks[E.GL_TEXTURE][-1]
-            if not np.array_equal(tm, _IDENTITY):
+            tv, tn, tt = verts, normals, texcoords
+            if start is not None:
+                end = start + count
+                tv, tn, tt = verts[4 * start:4 * end], normals[start:end], texcoords[start:end]
+            with np.errstate(invalid="ignore", over="ignore"):     # non-finite vertices: see flush
+                texcoords = texgen.generate(self, tv, tn, tt, self.stacks[E.GL_MODELVIEW][-1],
+                                            texgen.generating(self))
+        stacks = self.stacks
+        if texture_on and self.render_mode == E.GL_RENDER:
+            tm = stacks[E.GL_TEXTURE][-1]
+            if self._texture_identity[0] is not tm:
+                # Matrices are replaced, never changed in place (as mvp() relies on too).
+                self._texture_identity = (tm, np.array_equal(tm, _IDENTITY))
+            if not self._texture_identity[1]:
                 # Texture coordinates go through the texture matrix of their vertex's time.
+                if start is not None and isinstance(texcoords, list):
+                    texcoords = texcoords[start:start + count]
                 texcoords = transform(np.asarray(texcoords, np.float64).reshape(-1, 4), tm)
-        self._pending.append((verts, colors, normals, texcoords, self.mvp(),
-                              self.stacks[E.GL_MODELVIEW][-1], indices, provoking, edges, quads))
-        self._pending_vertices += len(verts)
+        p = stacks[_PROJECTION][-1]
+        m = stacks[_MODELVIEW][-1]
+        mvp = self._mvp if self._mvp_of[0] is p and self._mvp_of[1] is m else self.mvp()
+        self._pending.append((verts, colors, normals, texcoords, mvp, m, indices, provoking, edges, quads,
+                              count, start))
+        if quads is not None:
+            self._pending_quads = True
+        self._pending_vertices += count
         if self._pending_vertices >= MAX_PENDING_VERTICES:
             self.flush()
 
@@ -381,24 +419,45 @@ class GLState:
     def flush(self):
         if not self._pending:
             return
+        # The geometry of a batch (transform, lighting, fog, polygon modes, feedback) runs in
+        # numpy. NaN and infinite vertex data are the program's to give (inf * 0 is NaN, a
+        # huge value can overflow): core drops the primitives they reach, so numpy's
+        # RuntimeWarnings about them are kept from the user here.
+        with np.errstate(invalid="ignore", over="ignore"):
+            self._flush_pending()
+
+    def _flush_pending(self):
         kind = self._pending_kind
         batches = self._pending
         self._pending = []
         self._pending_kind = None
         self._pending_vertices = 0
+        has_quads = self._pending_quads
+        self._pending_quads = False
+        if self.begin_mode is None:
+            # Only these batches use immediate mode's lists: the next primitive starts new ones.
+            self.verts, self.vcolors, self.vnormals, self.vtexcoords = [], [], [], []
         v = _stack(batches, 0, 4)
         colors = _stack(batches, 1, 4)
-        offsets = np.cumsum([0] + [len(b[0]) for b in batches])
+        nb = len(batches)
+        offsets = [0, *accumulate(map(itemgetter(10), batches))]
         # Runs of batches under one matrix pair are transformed together.
-        groups = []
-        start = 0
-        for k in range(1, len(batches) + 1):
-            if k == len(batches) or batches[k][4] is not batches[start][4]:
-                groups.append((offsets[start], offsets[k], batches[start][4], batches[start][5]))
-                start = k
-        clip = np.empty_like(v)
-        for a, b, mvp, _ in groups:
-            clip[a:b] = transform(v[a:b], mvp)
+        mvps = list(map(itemgetter(4), batches))
+        if all(map(is_, mvps, repeat(mvps[0]))):
+            groups = [(0, offsets[-1], mvps[0], batches[0][5])]
+        else:
+            groups = []
+            start = 0
+            for k in range(1, nb + 1):
+                if k == nb or mvps[k] is not mvps[start]:
+                    groups.append((offsets[start], offsets[k], mvps[start], batches[start][5]))
+                    start = k
+        if len(groups) == 1:
+            clip = transform(v, groups[0][2])
+        else:
+            clip = np.empty_like(v)
+            for a, b, mvp, _ in groups:
+                clip[a:b] = transform(v[a:b], mvp)
         attrs = None
         if self.enabled[E.GL_LIGHTING]:
             from .lighting import light_vertices
@@ -407,11 +466,11 @@ class GLState:
         if attrs is None:
             # Colours are clamped per vertex, before rasterization (GL 1.x colour clamping).
             attrs = np.clip(colors, 0.0, 1.0)
-        if len(batches) == 1:
+        if nb == 1:
             idx, prov = batches[0][6], batches[0][7]
         else:
-            idx = np.concatenate([b[6] + o for b, o in zip(batches, offsets)])
-            prov = np.concatenate([b[7] + o for b, o in zip(batches, offsets)])
+            idx = _offset_concat(list(map(itemgetter(6), batches)), offsets)
+            prov = _offset_concat(list(map(itemgetter(7), batches)), offsets)
         fb = self.ctx.fb
         ps = self.pipeline_state()
         if ps.i[S.I_CLIP_PLANES]:
@@ -433,8 +492,9 @@ class GLState:
             edges = _edge_masks(batches)
             self.each_draw_buffer(lambda color: draw_polygons(self, fb, ps, color, clip, attrs, idx, prov, edges))
         elif kind == "triangles":
-            from .quads import resplit
-            idx = resplit(batches, 9, offsets, idx, clip)
+            if has_quads:
+                from .quads import resplit
+                idx = resplit(batches, 9, offsets, idx, clip)
             self.each_draw_buffer(lambda color: pipeline.draw_triangles(fb, ps, color, clip, attrs, idx, prov))
         elif kind == "lines":
             self.each_draw_buffer(lambda color: pipeline.draw_lines_batch(fb, ps, color, clip, attrs, idx, prov))
@@ -464,6 +524,11 @@ class GLState:
 
 
 _IDENTITY = np.eye(4)
+# The names submit() looks up for every primitive, bound once.
+_I_CLIP_PLANES = S.I_CLIP_PLANES
+_GEN_S, _GEN_T, _GEN_R, _GEN_Q = E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q
+_TEXTURE_1D, _TEXTURE_2D = E.GL_TEXTURE_1D, E.GL_TEXTURE_2D
+_PROJECTION, _MODELVIEW = E.GL_PROJECTION, E.GL_MODELVIEW
 
 
 _ENUM_NAMES = {getattr(E, n): n[3:] for n in (
@@ -479,16 +544,77 @@ def _edge_masks(batches):
 
 
 def _stack(batches, field, width):
-    """One (n, width) array of a per-vertex field over all batches; fields are lists of
-    tuples (immediate mode: one conversion for all) or arrays (display lists)."""
-    if all(isinstance(b[field], list) for b in batches):
-        return np.array([p for b in batches for p in b[field]], np.float64).reshape(-1, width)
-    return np.concatenate([np.asarray(b[field], np.float64).reshape(-1, width) for b in batches])
+    """One (n, width) array of a per-vertex field over all batches. A field is an array,
+    or in immediate mode's batches (start not None) a list whose rows start..start + count
+    are the batch's (positions flat, the others tuples); consecutive primitives share the
+    lists, so a flush usually converts one list at once."""
+    k = 4 if field == 0 else 1
+    first = batches[0]
+    f0 = first[field]
+    if isinstance(f0, list) and first[11] is not None:
+        if all(map(is_, map(itemgetter(field), batches), repeat(f0))):
+            s = first[11]
+            e = batches[-1][11] + batches[-1][10]
+            if e - s == sum(map(itemgetter(10), batches)):     # the rows follow on: one run
+                return _rows(f0 if s == 0 and len(f0) == e * k else f0[s * k:e * k], width)
+    parts = []
+    run = None      # [list, first row, end row] of consecutive immediate-mode batches
+    for b in batches:
+        f = b[field]
+        if isinstance(f, list) and b[11] is not None:
+            s, e = b[11], b[11] + b[10]
+            if run is not None and run[0] is f and run[2] == s:
+                run[2] = e
+                continue
+            if run is not None:
+                parts.append(_rows(run[0][run[1] * k:run[2] * k], width))
+            run = [f, s, e]
+            continue
+        if run is not None:
+            parts.append(_rows(run[0][run[1] * k:run[2] * k], width))
+            run = None
+        parts.append(np.asarray(f, np.float64).reshape(-1, width))
+    if run is not None:
+        parts.append(_rows(run[0][run[1] * k:run[2] * k], width))
+    return np.concatenate(parts)
+
+
+def _rows(items, width):
+    """(n, width) float64 rows of an immediate-mode list: flat numbers, or tuples."""
+    first = items[0] if items else None
+    if type(first) is tuple and len(first) == width and items.count(first) == len(items) and \
+            (0.0 not in first or all(map(is_, items, repeat(first)))):
+        # One value for all (the usual colour, normal, texture coordinates): every item
+        # equals it, and where it has a zero, is it (so no -0.0 hides among 0.0).
+        out = np.empty((len(items), width))
+        out[:] = first
+        return out
+    return np.array(items, np.float64).reshape(-1, width)
+
+
+def _offset_concat(arrays, offsets):
+    """np.concatenate([a + o for a, o in zip(arrays, np.int64 offsets)]) in a few numpy
+    calls: the per-batch index arrays of a flush, made flush-global."""
+    a0 = arrays[0]
+    starts = np.array(offsets[:-1], np.int64)
+    if all(map(is_, arrays, repeat(a0))):
+        # One primitive repeated (a run of triangles, of quads): one broadcast sum.
+        starts = starts.reshape((-1,) + (1,) * a0.ndim)
+        return (a0 + starts).reshape((-1,) + a0.shape[1:])
+    out = np.concatenate(arrays)
+    out = out.astype(np.result_type(out.dtype, np.int64), copy=False)
+    out += np.repeat(starts, list(map(len, arrays))).reshape((-1,) + (1,) * (out.ndim - 1))
+    return out
 
 
 def transform(v, m):
     """Rows of v (n, 4) through the 4x4 matrix m (column vectors): v @ m.T.
 
     Four broadcast multiply-adds rather than a matrix product: BLAS would start threads
-    that keep spinning after the call and compete with the raster threads."""
-    return v[:, 0:1] * m[:, 0] + v[:, 1:2] * m[:, 1] + v[:, 2:3] * m[:, 2] + v[:, 3:4] * m[:, 3]
+    that keep spinning after the call and compete with the raster threads.
+
+    NaN and infinite coordinates are the program's to give (inf * 0 is NaN, a huge value
+    can overflow): core drops the primitives they reach, so numpy's warnings about them
+    are silenced here instead of reaching the user."""
+    with np.errstate(invalid="ignore", over="ignore"):
+        return v[:, 0:1] * m[:, 0] + v[:, 1:2] * m[:, 1] + v[:, 2:3] * m[:, 2] + v[:, 3:4] * m[:, 3]
