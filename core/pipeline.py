@@ -33,6 +33,13 @@ def _indices(a):
     return a if a.flags.writeable else a.copy()
 
 
+def _texture_or_none(state):
+    """None for a point or line draw without texturing and fog: its kernel's version
+    without those paths (core/points_lines.py), which a scene that never uses them then
+    never waits to compile."""
+    return state.tex if state.i[S.I_TEXTURE] or state.i[S.I_FOG] else None
+
+
 def _empty_rect(state):
     i = state.i
     return i[S.I_RECT_X0] >= i[S.I_RECT_X1] or i[S.I_RECT_Y0] >= i[S.I_RECT_Y1]
@@ -70,7 +77,7 @@ def draw_lines_batch(fb, state, color, clip, attrs, segs, provoking, restarts=No
     if len(r) not in (0, len(segs)):
         raise ValueError("restarts must have one flag per segment")
     draw_lines(clip, attrs, _indices(segs), _indices(provoking), state.i, state.f, color, fb.depth_stencil,
-               state.tex, state.tex_levels, r)
+               _texture_or_none(state), state.tex_levels, r)
 
 
 _NO_RESTARTS = np.zeros(0, np.int8)
@@ -80,7 +87,8 @@ def draw_points_batch(fb, state, color, clip, attrs, idx):
     if len(idx) == 0 or _empty_rect(state):
         return
     bind_framebuffer(state, fb)
-    draw_points(clip, attrs, _indices(idx), state.i, state.f, color, fb.depth_stencil, state.tex, state.tex_levels)
+    draw_points(clip, attrs, _indices(idx), state.i, state.f, color, fb.depth_stencil, _texture_or_none(state),
+                state.tex_levels)
 
 
 def clear(fb, color, rect, *, rgba=None, color_write=15, depth=None, stencil=None, stencil_write_mask=-1):

@@ -25,6 +25,10 @@ import math
 import numpy as np
 from numba import njit
 
+from core import compile_notice
+
+compile_notice.install("glemu.")   # the tessellator's kernels compile on a first run too
+
 _LOWER, _UPPER, _START = 0, 1, 2
 
 
@@ -86,13 +90,108 @@ def _side(ax, ay, bx, by, cx, cy):
     return 0
 
 
+# Compile-time habits here (a first run compiles every kernel below): copies are loops, not
+# slice assignments (Numba compiles those through its broadcasting code, seconds each); the
+# sorts are _argsort_stable, not np.argsort(kind="mergesort") (a whole sort compiled per
+# array type at each call site, never cached); counters passed to helpers start as
+# np.int64(0): a helper first passed a literal 0 compiles a second time, for Literal[int](0).
+
 @njit(cache=True)
 def _grow(a, n):
+    """a, or a copy of vector a with room for more, when a[n] would not fit."""
     if n < a.shape[0]:
         return a
-    b = np.empty((2 * a.shape[0] + 16,) + a.shape[1:], a.dtype)
-    b[:a.shape[0]] = a
+    b = np.empty(2 * a.shape[0] + 16, a.dtype)
+    for i in range(a.shape[0]):
+        b[i] = a[i]
     return b
+
+
+@njit(cache=True)
+def _grow_rows(a, n):
+    """a, or a copy of matrix a with room for more rows, when row n would not fit."""
+    if n < a.shape[0]:
+        return a
+    b = np.empty((2 * a.shape[0] + 16, a.shape[1]), a.dtype)
+    for i in range(a.shape[0]):
+        for j in range(a.shape[1]):
+            b[i, j] = a[i, j]
+    return b
+
+
+@njit(cache=True)
+def _lt(a, b):
+    """numpy's order of floats: NaN after everything."""
+    return a < b or (b != b and a == a)
+
+
+@njit(cache=True)
+def _argsort_stable(x):
+    """np.argsort(x, kind="mergesort") of a float vector: insertion-sorted runs merged
+    bottom-up, each merge taking from the left run on ties (stable, so the same result)."""
+    n = x.shape[0]
+    a = np.empty(n, np.int64)
+    for i in range(n):
+        a[i] = i
+    run = 16
+    for lo in range(0, n, run):
+        for i in range(lo + 1, min(lo + run, n)):
+            v = a[i]
+            j = i - 1
+            while j >= lo and _lt(x[v], x[a[j]]):
+                a[j + 1] = a[j]
+                j -= 1
+            a[j + 1] = v
+    b = np.empty(n, np.int64)
+    while run < n:
+        for lo in range(0, n, 2 * run):
+            mid, hi = min(lo + run, n), min(lo + 2 * run, n)
+            i, j = lo, mid
+            for k in range(lo, hi):
+                if j >= hi or (i < mid and not _lt(x[a[j]], x[a[i]])):
+                    b[k] = a[i]
+                    i += 1
+                else:
+                    b[k] = a[j]
+                    j += 1
+        a, b = b, a
+        run *= 2
+    return a
+
+
+@njit(cache=True)
+def _bounds(P):
+    """P[:, 0].min(), P[:, 0].max(), P[:, 1].min(), P[:, 1].max(), each NaN if its column
+    holds one (as numpy's)."""
+    x0 = x1 = P[0, 0]
+    y0 = y1 = P[0, 1]
+    for i in range(1, P.shape[0]):
+        x, y = P[i, 0], P[i, 1]
+        if x != x:
+            x0 = x1 = x
+        elif x < x0:
+            x0 = x
+        elif x > x1:
+            x1 = x
+        if y != y:
+            y0 = y1 = y
+        elif y < y0:
+            y0 = y
+        elif y > y1:
+            y1 = y
+    return x0, x1, y0, y1
+
+
+@njit(cache=True)
+def _search_left(a, lo, hi, v):
+    """lo + np.searchsorted(a[lo:hi], v) (a[lo:hi] sorted)."""
+    while lo < hi:
+        mid = lo + ((hi - lo) >> 1)
+        if _lt(a[mid], v):
+            lo = mid + 1
+        else:
+            hi = mid
+    return lo
 
 
 # ---------------------------------------------------------------- intersection search
@@ -134,37 +233,41 @@ def segment_hits(P, E):
         lox[e], hix[e] = min(ax[e], bx[e]), max(ax[e], bx[e])
         loy[e], hiy[e] = min(ay[e], by[e]), max(ay[e], by[e])
         size += max(hix[e] - lox[e], hiy[e] - loy[e])
-    x0, y0 = P[:, 0].min(), P[:, 1].min()
-    ext = max(P[:, 0].max() - x0, P[:, 1].max() - y0)
+    x0, x1, y0, y1 = _bounds(P)
+    ext = max(x1 - x0, y1 - y0)
     cs = max(size / max(m, 1), ext / 512.0)
     if not cs > 0:
         cs = 1.0
     g = min(int(ext / cs) + 1, 513)
     mg = 1e-3 * cs
-    cx0, cx1 = np.empty(m, np.int64), np.empty(m, np.int64)
-    cy0, cy1 = np.empty(m, np.int64), np.empty(m, np.int64)
+    # Each segment's cells, in order of i then j (CSR: seg_cells[seg_start[e]:seg_start[e + 1]]).
+    seg_start = np.zeros(m + 1, np.int64)
+    seg_cells = np.empty(4 * m + 16, np.int64)
     start = np.zeros(g * g + 1, np.int64)
+    n_sc = np.int64(0)
     for e in range(m):
-        cx0[e], cx1[e] = _cell_range(lox[e], hix[e], x0, cs, g)
-        cy0[e], cy1[e] = _cell_range(loy[e], hiy[e], y0, cs, g)
-        for i in range(cx0[e], cx1[e] + 1):
-            for j in range(cy0[e], cy1[e] + 1):
+        cx0, cx1 = _cell_range(lox[e], hix[e], x0, cs, g)
+        cy0, cy1 = _cell_range(loy[e], hiy[e], y0, cs, g)
+        for i in range(cx0, cx1 + 1):
+            for j in range(cy0, cy1 + 1):
                 if _line_meets_cell(ax[e], ay[e], bx[e], by[e], x0 + i * cs - mg, y0 + j * cs - mg,
                                      x0 + (i + 1) * cs + mg, y0 + (j + 1) * cs + mg):
+                    seg_cells = _grow(seg_cells, n_sc)
+                    seg_cells[n_sc] = i * g + j
+                    n_sc += 1
                     start[i * g + j + 1] += 1
+        seg_start[e + 1] = n_sc
     for c in range(g * g):
         start[c + 1] += start[c]
     fill = start[:-1].copy()
     cell_seg = np.empty(start[-1], np.int64)
     # Each cell lists its segments by increasing s, so a pair scan stops at the first one
     # starting right of the current segment's end.
-    for e in np.argsort(lox, kind="mergesort"):
-        for i in range(cx0[e], cx1[e] + 1):
-            for j in range(cy0[e], cy1[e] + 1):
-                if _line_meets_cell(ax[e], ay[e], bx[e], by[e], x0 + i * cs - mg, y0 + j * cs - mg,
-                                     x0 + (i + 1) * cs + mg, y0 + (j + 1) * cs + mg):
-                    cell_seg[fill[i * g + j]] = e
-                    fill[i * g + j] += 1
+    for e in _argsort_stable(lox):
+        for q in range(seg_start[e], seg_start[e + 1]):
+            c = seg_cells[q]
+            cell_seg[fill[c]] = e
+            fill[c] += 1
     # Vertices inside a segment (T-junctions, collinear overlaps).
     vstart = np.zeros(g * g + 1, np.int64)
     vcell = np.empty(nv, np.int64)
@@ -178,26 +281,26 @@ def segment_hits(P, E):
     vfill = vstart[:-1].copy()
     cell_v = np.empty(nv, np.int64)
     cell_vx = np.empty(nv)
+    px_ = np.empty(nv)
+    for v in range(nv):
+        px_[v] = P[v, 0]
     # Each cell lists its vertices by increasing s: a segment looks only at those within
     # its s-range (crossings can crowd thousands of vertices into one cell).
-    for v in np.argsort(P[:, 0], kind="mergesort"):
+    for v in _argsort_stable(px_):
         cell_v[vfill[vcell[v]]] = v
         cell_vx[vfill[vcell[v]]] = P[v, 0]
         vfill[vcell[v]] += 1
     on = np.empty((16, 2), np.int64)
     on_t = np.empty(16)
-    n_on = 0
+    n_on = np.int64(0)
     for e in range(m):
         dx, dy = bx[e] - ax[e], by[e] - ay[e]
         len2 = dx * dx + dy * dy
-        for i in range(cx0[e], cx1[e] + 1):
-            for j in range(cy0[e], cy1[e] + 1):
-                if vstart[i * g + j] == vstart[i * g + j + 1] or not _line_meets_cell(
-                        ax[e], ay[e], bx[e], by[e], x0 + i * cs - mg, y0 + j * cs - mg,
-                        x0 + (i + 1) * cs + mg, y0 + (j + 1) * cs + mg):
-                    continue
-                q0, q1 = vstart[i * g + j], vstart[i * g + j + 1]
-                for q in range(q0 + np.searchsorted(cell_vx[q0:q1], lox[e]), q1):
+        for qc in range(seg_start[e], seg_start[e + 1]):
+            c = seg_cells[qc]
+            if vstart[c] != vstart[c + 1]:
+                q0, q1 = vstart[c], vstart[c + 1]
+                for q in range(_search_left(cell_vx, q0, q1, lox[e]), q1):
                     v = cell_v[q]
                     px, py = P[v, 0], P[v, 1]
                     if px > hix[e]:
@@ -208,7 +311,7 @@ def segment_hits(P, E):
                         continue
                     proj = (px - ax[e]) * dx + (py - ay[e]) * dy
                     if proj > 0 and proj < len2:
-                        on = _grow(on, n_on)
+                        on = _grow_rows(on, n_on)
                         on_t = _grow(on_t, n_on)
                         on[n_on, 0], on[n_on, 1] = e, v
                         on_t[n_on] = proj / len2
@@ -216,7 +319,7 @@ def segment_hits(P, E):
     # Proper crossings.
     cross = np.empty((16, 2), np.int64)
     cross_t = np.empty((16, 2))
-    n_x = 0
+    n_x = np.int64(0)
     for c in range(g * g):
         ci, cj = c // g, c % g
         for qa in range(start[c], start[c + 1]):
@@ -244,14 +347,22 @@ def segment_hits(P, E):
                 pj, _ = _cell_range(ay[e] + ta * (by[e] - ay[e]), 0.0, y0, cs, g)
                 if pi != ci or pj != cj:
                     continue
-                cross = _grow(cross, n_x)
-                cross_t = _grow(cross_t, n_x)
+                cross = _grow_rows(cross, n_x)
+                cross_t = _grow_rows(cross_t, n_x)
                 cross[n_x, 0], cross[n_x, 1] = e, f
                 cross_t[n_x, 0], cross_t[n_x, 1] = ta, tb
                 n_x += 1
-    cross, cross_t = cross[:n_x], cross_t[:n_x]
-    s = np.argsort(cross[:, 0] * m + cross[:, 1], kind="mergesort")
-    return on[:n_on].copy(), on_t[:n_on].copy(), cross[s].copy(), cross_t[s].copy()
+    # By (e, f): the pairs are distinct, and e * m + f is exact in a float.
+    key = np.empty(n_x)
+    for q in range(n_x):
+        key[q] = float(cross[q, 0] * m + cross[q, 1])
+    s = _argsort_stable(key)
+    cross_s = np.empty((n_x, 2), np.int64)
+    cross_ts = np.empty((n_x, 2))
+    for q in range(n_x):
+        cross_s[q, 0], cross_s[q, 1] = cross[s[q], 0], cross[s[q], 1]
+        cross_ts[q, 0], cross_ts[q, 1] = cross_t[s[q], 0], cross_t[s[q], 1]
+    return on[:n_on].copy(), on_t[:n_on].copy(), cross_s, cross_ts
 
 
 # ---------------------------------------------------------------- sweep skeleton
@@ -345,8 +456,12 @@ def _locate(active, na, P, E, v):
 def _replace(active, na, pos, k, redge, r0, r1):
     """active[pos:pos + k] <- redge[r0:r1]; returns the new length."""
     m = r1 - r0
-    if m != k:
-        active[pos + m:na - k + m] = active[pos + k:na].copy()
+    if m < k:
+        for i in range(pos + k, na):
+            active[i - k + m] = active[i]
+    elif m > k:
+        for i in range(na - 1, pos + k - 1, -1):
+            active[i - k + m] = active[i]
     for i in range(m):
         active[pos + i] = redge[r0 + i]
     return na - k + m
@@ -364,7 +479,7 @@ def sweep_windings(P, order, ends, counts):
     w_below = np.zeros(m, np.int64)
     w_above = np.zeros(m, np.int64)
     active = np.empty(m, np.int64)
-    na = 0
+    na = np.int64(0)
     for v in order:
         if not has[v]:
             continue
@@ -387,13 +502,15 @@ def monotone_diagonals(P, order, ends):
     into s-monotone pieces. Returns (n, 2) vertex pairs."""
     order, E, flipped, rstart, redge, has = _sweep_setup(P, order, ends)
     m, nv = ends.shape[0], P.shape[0]
-    inside_above = ~flipped     # directed left to right: the region lies above
+    inside_above = np.empty(m, np.bool_)     # directed left to right: the region lies above
+    for e in range(m):
+        inside_above[e] = not flipped[e]
     helper = np.full(m, -1, np.int64)
     pending = np.zeros(m, np.bool_)   # the helper merged two kept gaps
     diag = np.empty((nv + 8, 2), np.int64)
-    nd = 0
+    nd = np.int64(0)
     active = np.empty(m, np.int64)
-    na = 0
+    na = np.int64(0)
     for v in order:
         if not has[v]:
             continue
@@ -408,7 +525,7 @@ def monotone_diagonals(P, order, ends):
                 continue
             if pending[g] or k == 0:
                 # After a merge vertex, or v is a split vertex inside the gap.
-                diag = _grow(diag, nd)
+                diag = _grow_rows(diag, nd)
                 diag[nd, 0], diag[nd, 1] = helper[g], v
                 nd += 1
         if below >= 0 and inside_above[below]:
@@ -433,7 +550,7 @@ def _emit(tris, nt, P, a, b, c, tol):
             math.hypot(P[c, 0] - P[b, 0], P[c, 1] - P[b, 1]))
     if abs(o) <= tol * d:
         return tris, nt
-    tris = _grow(tris, nt)
+    tris = _grow_rows(tris, nt)
     if o > 0:
         tris[nt, 0], tris[nt, 1], tris[nt, 2] = a, b, c
     else:
@@ -463,13 +580,33 @@ def _in_line(P, a, b, c, tol):
 
 
 @njit(cache=True)
+def _fan(tris, nt, P, v, h, node_v, node_next, tol):
+    """Triangles from v to each consecutive pair of the chain from node h."""
+    while h >= 0 and node_next[h] >= 0:
+        tris, nt = _emit(tris, nt, P, v, node_v[h], node_v[node_next[h]], tol)
+        h = node_next[h]
+    return tris, nt
+
+
+@njit(cache=True)
+def _push(node_v, node_next, nn, v, nxt):
+    """Node nn of the chains: vertex v, next node nxt (the arrays, grown if need be)."""
+    node_v = _grow(node_v, nn)
+    node_next = _grow(node_next, nn)
+    node_v[nn], node_next[nn] = v, nxt
+    return node_v, node_next
+
+
+@njit(cache=True)
 def triangulate_monotone(P, order, ends, inside_both):
     """Counter-clockwise triangles of the region left of edges ends[e] (0 -> 1); edges with
     inside_both[e] (the diagonals) have the region on both sides. Every piece must be
     s-monotone. Returns (n, 3) vertex triples."""
     order, E, flipped, rstart, redge, has = _sweep_setup(P, order, ends)
     m = ends.shape[0]
-    inside_above = ~flipped | inside_both
+    inside_above = np.empty(m, np.bool_)
+    for e in range(m):
+        inside_above[e] = not flipped[e] or inside_both[e]
     tol = _line_tolerance(P)
     # Each kept gap's reflex chain: a linked stack (head[g], node_v, node_next) and the
     # chain its top lies on.
@@ -477,11 +614,12 @@ def triangulate_monotone(P, order, ends, inside_both):
     chain = np.zeros(m, np.int64)
     node_v = np.empty(2 * m + 8, np.int64)
     node_next = np.empty(2 * m + 8, np.int64)
-    nn = 0
+    nn = np.int64(0)
+    nil = np.int64(-1)
     tris = np.empty((m + 8, 3), np.int64)
-    nt = 0
+    nt = np.int64(0)
     active = np.empty(m, np.int64)
-    na = 0
+    na = np.int64(0)
     for v in order:
         if not has[v]:
             continue
@@ -516,9 +654,7 @@ def triangulate_monotone(P, order, ends, inside_both):
                         x = y
                     tris, nt = _emit(tris, nt, P, node_v[p], node_v[h], v, tol)
                     h = p
-                while h >= 0 and node_next[h] >= 0:
-                    tris, nt = _emit(tris, nt, P, v, node_v[h], node_v[node_next[h]], tol)
-                    h = node_next[h]
+                tris, nt = _fan(tris, nt, P, v, h, node_v, node_next, tol)
                 head[g] = -1
                 continue
             # v continues the piece: on its upper chain seen from `below`, its lower chain
@@ -526,13 +662,8 @@ def triangulate_monotone(P, order, ends, inside_both):
             c = _UPPER if i < 0 else _LOWER
             if chain[g] != _START and chain[g] != c:
                 # Opposite chain: v sees the whole chain; the old top stays as the new base.
-                top = h
-                while h >= 0 and node_next[h] >= 0:
-                    tris, nt = _emit(tris, nt, P, v, node_v[h], node_v[node_next[h]], tol)
-                    h = node_next[h]
-                node_v = _grow(node_v, nn)
-                node_next = _grow(node_next, nn)
-                node_v[nn], node_next[nn] = node_v[top], -1
+                tris, nt = _fan(tris, nt, P, v, h, node_v, node_next, tol)
+                node_v, node_next = _push(node_v, node_next, nn, node_v[h], nil)
                 h = nn
                 nn += 1
             else:
@@ -553,9 +684,7 @@ def triangulate_monotone(P, order, ends, inside_both):
                     else:
                         break
                 h = u
-            node_v = _grow(node_v, nn)
-            node_next = _grow(node_next, nn)
-            node_v[nn], node_next[nn] = v, h
+            node_v, node_next = _push(node_v, node_next, nn, v, h)
             h = nn
             nn += 1
             if i < 0:
@@ -570,9 +699,7 @@ def triangulate_monotone(P, order, ends, inside_both):
                 # The gap above v's top right edge goes on from above its last left edge.
                 head[e], chain[e] = top_stack, top_chain
             else:
-                node_v = _grow(node_v, nn)
-                node_next = _grow(node_next, nn)
-                node_v[nn], node_next[nn] = v, -1
+                node_v, node_next = _push(node_v, node_next, nn, v, nil)
                 head[e], chain[e] = nn, _START
                 nn += 1
         na = _replace(active, na, pos, k, redge, r0, r1)
