@@ -340,7 +340,7 @@ def main():
     ]
     names = [k.replace(":", " ") for k in glemus] + ["llvmpipe", "softpipe"]
     hdr = f"{'':38}" + "".join(f"{n:>16}" for n in names)
-    hdr += "".join(f"{'x llvmpipe':>12}{'x softpipe':>12}" for _ in glemus)
+    hdr += "".join(f"{k.split(':')[1] + '/llvmp':>12}{k.split(':')[1] + '/softp':>12}" for k in glemus)
     print(hdr)
     print("-" * len(hdr))
     for label, key, unit in rows:

@@ -374,8 +374,13 @@ def glColorMaterial(st, face, mode):
 def _inverse3(m):
     """Inverse of a 3x3 matrix by cofactors (no LAPACK call: see state.transform); a
     singular matrix gives its adjugate, which keeps the directions of the normals."""
-    r0, r1, r2 = m
-    adj_t = np.array([np.cross(r1, r2), np.cross(r2, r0), np.cross(r0, r1)])   # rows: columns of M^-1
+    r0 = m[0]
+    (a0, a1, a2), (b0, b1, b2), (c0, c1, c2) = m.tolist()
+    # Rows: columns of M^-1; np.cross's products and differences, in Python floats (a numpy
+    # call per row cost more than the whole flush of a small batch).
+    adj_t = np.array([[b1 * c2 - b2 * c1, b2 * c0 - b0 * c2, b0 * c1 - b1 * c0],
+                      [c1 * a2 - c2 * a1, c2 * a0 - c0 * a2, c0 * a1 - c1 * a0],
+                      [a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0]])
     det = float(r0 @ adj_t[0])
     inv = adj_t.T
     return inv / det if det != 0.0 else inv
