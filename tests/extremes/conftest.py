@@ -12,8 +12,8 @@ import pytest
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
 # The Mesa oracle lives in tests/ (on the path through tests/conftest.py); the D3D set-up
-# helpers in tests/d3d.
-for _sub in ("..", os.path.join("..", "d3d")):
+# helpers in tests/d3d, the Mesa tests' scene helpers in tests/mesa.
+for _sub in ("..", os.path.join("..", "d3d"), os.path.join("..", "mesa")):
     _p = os.path.normpath(os.path.join(_HERE, _sub))
     if _p not in sys.path:
         sys.path.append(_p)

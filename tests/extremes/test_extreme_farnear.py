@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 import glemu as gl
+from exactdepth import _frustum as frustum_matrix
 from xhelp import H, W, color, depth, gl_context
 
 RATIOS = [10.0, 1e3, 1e5, 1e7]
@@ -19,15 +20,6 @@ NEAR = 1.0
 FRUSTUM = (-0.5, 0.5, -0.375, 0.375)
 FLOOR_Y = -1.0
 GREEN, RED = (0, 255, 0, 255), (255, 0, 0, 255)
-
-
-def frustum_matrix(l, r, b, t, n, f):
-    m = np.zeros((4, 4))
-    m[0, 0], m[1, 1] = 2 * n / (r - l), 2 * n / (t - b)
-    m[0, 2], m[1, 2] = (r + l) / (r - l), (t + b) / (t - b)
-    m[2, 2], m[2, 3] = -(f + n) / (f - n), -2 * f * n / (f - n)
-    m[3, 2] = -1.0
-    return m
 
 
 def _rotation(roll_deg, yaw_deg):

@@ -2,6 +2,7 @@
 buffers read back, and an exact (float64) reference for the coverage of clipped triangles."""
 import numpy as np
 
+import diffutil
 import glemu
 from core import formats
 from glemu import context as _context
@@ -43,12 +44,7 @@ def depth_tolerance(profile, depth_bits=24):
 
 def ortho_window(gl, w=W, h=H, near=-1.0, far=1.0):
     """Object coordinates = window coordinates (pixel units), z in [-1, 1] -> depth [0, 1]."""
-    gl.glViewport(0, 0, w, h)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glOrtho(0, w, 0, h, near, far)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    diffutil.ortho_window(gl, w, h, near, far)
 
 
 def clear_all(gl, stencil=0, depth=1.0, rgba=(0, 0, 0, 0)):
