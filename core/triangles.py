@@ -22,7 +22,7 @@ from . import codes as C
 from . import state as S
 from .clip import (ALL_PLANES, MAX_CLIP_VERTS, clip_polygon_user, guard_band, load_vertex, outcode_user,
                    near_far_zmin, to_window, user_planes)
-from .color_span import color_span
+from .color_span import blend_weights, color_span
 from .fragment import color_update, quantise_depth, shade_fragment
 from .span import depth_stencil_span, face_params
 from .texture import texture_fog_fragment
@@ -343,8 +343,11 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
     shade_tex = ist[S.I_TEXTURE] != 0 or ist[S.I_FOG] != 0
     tex_out = np.zeros(4)
     tex_tmp = np.zeros(4)
-    # Colour without blending, logic op, texturing or fog, on every channel: color_span.
-    plain_color = (not blend and logic < 0 and (cmask == 7 or cmask == 15) and k >= 4
+    # Colour without the logic op, texturing or fog, on every channel, blended or not (but
+    # for SRC_ALPHA_SATURATE): color_span.
+    blend_ok, bw = blend_weights(ist)
+    bconst = np.array([cr, cg, cb, ca])
+    plain_color = ((not blend or blend_ok) and logic < 0 and (cmask == 7 or cmask == 15) and k >= 4
                    and (tex is None or not shade_tex))
     for t in range(count):
         X0 = tri_i[t, T_X0]
@@ -418,7 +421,8 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
             if cmask == 0:
                 continue
             if plain_color:
-                color_span(color[j], lo, hi, xs[lo:hi + 1], j, tri_f[t], wrow, pwx, alive, ds_on, cmask == 15)
+                color_span(color[j], lo, hi, xs[lo:hi + 1], j, tri_f[t], wrow, pwx, alive, ds_on, cmask == 15,
+                           blend, bw, bconst)
                 continue
             for i in range(lo, hi + 1):
                 if ds_on and alive[i - lo] == 0:
