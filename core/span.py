@@ -183,10 +183,13 @@ def depth_stencil_span(row, lo, hi, xs, zrow, pzx, zlo, zhi, fp, dfunc, dwrite, 
             dz = np.int64(pzx * dmax * FIX_ONE)
             zmin = np.int64((zlo * dmax + 0.5) * FIX_ONE)
             zmax = np.int64((zhi * dmax + 0.5) * FIX_ONE)
+            # z0 + dz * k by steps: AVX2 has no 64-bit multiply, and an induction vectorises.
+            zf = z0
             for k in range(n):
-                zq = min(max(z0 + dz * k, zmin), zmax) >> FIX_BITS
+                zq = min(max(zf, zmin), zmax) >> FIX_BITS
                 seg[k], out[k] = _pixel_single(np.int64(seg[k]), zq, sshift, smax, dshift, dmax_i, keep_bits,
                                                sfunc, refm, vmask, wm, cond, pone, dfunc, dwe)
+                zf += dz
             return
     if dmax <= MAX_F32_DEPTH and zlo <= min(z_a, z_b) and max(z_a, z_b) <= zhi:
         dmax32 = np.float32(dmax)
