@@ -240,16 +240,10 @@ def InitDirect3D():
     global g_pD3D, g_pddsBackBuffer, g_pddsZBuffer, g_pd3dDevice, g_pvViewport
     global g_guidDevice, g_bHardware, g_dwIncrOp, g_dwDecrOp
 
-    hr, g_pD3D = g_pDD4.QueryInterface(IID_IDirect3D3)
-    if FAILED(hr):
-        return hr
-
     device = DEVICEINFO()
-    hr = g_pD3D.EnumDevices(EnumDeviceCallback, device)
+    hr, g_pD3D = D3DFrame_CreateDirect3D(g_pDD4, EnumDeviceCallback, device)
     if FAILED(hr):
-        return hr
-    if device.pGUID is None:
-        return DDERR_UNSUPPORTED        # no device has the stencil operations needed
+        return hr                       # DDERR_UNSUPPORTED: no device has the stencil caps needed
     g_guidDevice, g_bHardware = device.pGUID, device.bIsHardware
     if device.bWrap:
         g_dwIncrOp, g_dwDecrOp = D3DSTENCILOP_INCR, D3DSTENCILOP_DECR

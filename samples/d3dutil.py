@@ -74,6 +74,21 @@ def D3DFrame_CreateWindowedDirectDraw():
     return hr, pDD4, pddsPrimary
 
 
+def D3DFrame_CreateDirect3D(pDD4, EnumDeviceCallback, pContext):
+    """Direct3D 3 from DirectDraw 4, and the device the sample's EnumDeviceCallback picks
+    into pContext (its pGUID stays None when no device has the caps the sample needs:
+    DDERR_UNSUPPORTED). Returns (hr, pD3D)."""
+    hr, pD3D = pDD4.QueryInterface(IID_IDirect3D3)
+    if FAILED(hr):
+        return hr, pD3D
+    hr = pD3D.EnumDevices(EnumDeviceCallback, pContext)
+    if FAILED(hr):
+        return hr, pD3D
+    if pContext.pGUID is None:
+        return DDERR_UNSUPPORTED, pD3D
+    return hr, pD3D
+
+
 def D3DFrame_CreateStencilDevice(pDD4, pD3D, guidDevice, bHardware, dwWidth, dwHeight, dwStencilBits,
                                  ddpfZBuffer):
     """What the SDK's D3DFrame framework did for its samples when asked for a stencil

@@ -59,6 +59,54 @@ def floor(gl):
 VIEWS = {"outside": (35.0, (0.0, 3.0, 0.0)), "inside": (40.0, (0.1, 0.4, -4.3))}
 
 
+def occluders(gl, pitch, eye):
+    """The view, the floor and the occluding triangle in depth; then colour and depth
+    writes off and the stencil test on, for counting a volume."""
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glRotatef(pitch, 1.0, 0.0, 0.0)
+    gl.glTranslatef(-eye[0], -eye[1], -eye[2])
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glColor3f(0.8, 0.8, 0.8)
+    floor(gl)
+    gl.glColor3f(0.2, 0.2, 0.9)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for p in TRIANGLE:
+        gl.glVertex3f(*p)
+    gl.glEnd()
+    gl.glDepthMask(gl.GL_FALSE)
+    gl.glColorMask(gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+
+
+def count_zfail_two_pass(gl):
+    """Depth-fail counting: back faces increment, front faces decrement where they lie
+    behind the scene, one culled pass each."""
+    gl.glStencilFunc(gl.GL_ALWAYS, 0, 0xFF)
+    gl.glEnable(gl.GL_CULL_FACE)
+    gl.glCullFace(gl.GL_FRONT)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_INCR_WRAP, gl.GL_KEEP)
+    volume(gl)
+    gl.glCullFace(gl.GL_BACK)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_DECR_WRAP, gl.GL_KEEP)
+    volume(gl)
+    gl.glDisable(gl.GL_CULL_FACE)
+
+
+def darken_shadowed(gl):
+    """Shadowed pixels darkened, once each (a window-filling rectangle facing the viewer)."""
+    gl.glColorMask(gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE)
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    gl.glStencilFunc(gl.GL_NOTEQUAL, 0, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glColor3f(0.0, 0.0, 0.0)
+    gl.glRectf(-1, -1, 1, 1)
+
+
 @pytest.mark.parametrize("view", VIEWS)
 def test_zfail_counting_with_infinite_far_plane(view):
     pitch, eye = VIEWS[view]
@@ -68,43 +116,9 @@ def test_zfail_counting_with_infinite_far_plane(view):
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
         gl.glMatrixMode(gl.GL_PROJECTION)
         gl.glLoadMatrixf(infinite_frustum(-0.4, 0.4, -0.3, 0.3, 0.5))
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        gl.glRotatef(pitch, 1.0, 0.0, 0.0)
-        gl.glTranslatef(-eye[0], -eye[1], -eye[2])
-        gl.glEnable(gl.GL_DEPTH_TEST)
-        gl.glColor3f(0.8, 0.8, 0.8)
-        floor(gl)
-        gl.glColor3f(0.2, 0.2, 0.9)
-        gl.glBegin(gl.GL_TRIANGLES)
-        for p in TRIANGLE:
-            gl.glVertex3f(*p)
-        gl.glEnd()
-        # Depth-fail counting: back faces increment, front faces decrement where they lie
-        # behind the scene.
-        gl.glDepthMask(gl.GL_FALSE)
-        gl.glColorMask(gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE)
-        gl.glEnable(gl.GL_STENCIL_TEST)
-        gl.glStencilFunc(gl.GL_ALWAYS, 0, 0xFF)
-        gl.glEnable(gl.GL_CULL_FACE)
-        gl.glCullFace(gl.GL_FRONT)
-        gl.glStencilOp(gl.GL_KEEP, gl.GL_INCR_WRAP, gl.GL_KEEP)
-        volume(gl)
-        gl.glCullFace(gl.GL_BACK)
-        gl.glStencilOp(gl.GL_KEEP, gl.GL_DECR_WRAP, gl.GL_KEEP)
-        volume(gl)
-        # Shadowed pixels darkened, once each.
-        gl.glColorMask(gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE)
-        gl.glDisable(gl.GL_CULL_FACE)
-        gl.glDisable(gl.GL_DEPTH_TEST)
-        gl.glStencilFunc(gl.GL_NOTEQUAL, 0, 0xFF)
-        gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        gl.glLoadIdentity()
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        gl.glColor3f(0.0, 0.0, 0.0)
-        gl.glRectf(-1, -1, 1, 1)
+        occluders(gl, pitch, eye)
+        count_zfail_two_pass(gl)
+        darken_shadowed(gl)
 
     mesa, ours = compare(scene, width=80, height=60, stencil_levels=2, color_levels=2,
                          depth=False)

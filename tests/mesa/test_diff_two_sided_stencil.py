@@ -9,7 +9,8 @@ import pytest
 
 from diffutil import compare
 from oracle import run_mesa
-from test_diff_infinite_volumes import VIEWS, floor, infinite_frustum, volume, TRIANGLE
+from test_diff_infinite_volumes import (VIEWS, count_zfail_two_pass, darken_shadowed, infinite_frustum,
+                                        occluders, volume)
 
 
 def two_sided_ops(gl, how):
@@ -44,45 +45,13 @@ def make_scene(view, how, clamp=False):
             gl.glEnable(gl.GL_DEPTH_CLAMP)
         else:
             gl.glLoadMatrixf(infinite_frustum(-0.4, 0.4, -0.3, 0.3, 0.5))
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        gl.glRotatef(pitch, 1.0, 0.0, 0.0)
-        gl.glTranslatef(-eye[0], -eye[1], -eye[2])
-        gl.glEnable(gl.GL_DEPTH_TEST)
-        gl.glColor3f(0.8, 0.8, 0.8)
-        floor(gl)
-        gl.glColor3f(0.2, 0.2, 0.9)
-        gl.glBegin(gl.GL_TRIANGLES)
-        for p in TRIANGLE:
-            gl.glVertex3f(*p)
-        gl.glEnd()
-        gl.glDepthMask(gl.GL_FALSE)
-        gl.glColorMask(gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE, gl.GL_FALSE)
-        gl.glEnable(gl.GL_STENCIL_TEST)
+        occluders(gl, pitch, eye)
         if how == "two_pass":
-            gl.glStencilFunc(gl.GL_ALWAYS, 0, 0xFF)
-            gl.glEnable(gl.GL_CULL_FACE)
-            gl.glCullFace(gl.GL_FRONT)
-            gl.glStencilOp(gl.GL_KEEP, gl.GL_INCR_WRAP, gl.GL_KEEP)
-            volume(gl)
-            gl.glCullFace(gl.GL_BACK)
-            gl.glStencilOp(gl.GL_KEEP, gl.GL_DECR_WRAP, gl.GL_KEEP)
-            volume(gl)
-            gl.glDisable(gl.GL_CULL_FACE)
+            count_zfail_two_pass(gl)
         else:
             two_sided_ops(gl, how)
             volume(gl)
-        # Shadowed pixels darkened, once each (front state: the rectangle faces the viewer).
-        gl.glColorMask(gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE, gl.GL_TRUE)
-        gl.glDisable(gl.GL_DEPTH_TEST)
-        gl.glStencilFunc(gl.GL_NOTEQUAL, 0, 0xFF)
-        gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        gl.glLoadIdentity()
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        gl.glColor3f(0.0, 0.0, 0.0)
-        gl.glRectf(-1, -1, 1, 1)
+        darken_shadowed(gl)     # front state: the rectangle faces the viewer
     return scene
 
 
