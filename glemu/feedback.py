@@ -1,7 +1,6 @@
-"""glFeedbackBuffer, glRenderMode, glPassThrough (spec 5.3), with PyOpenGL's conventions.
-
-glRenderMode also enters and leaves selection (spec 5.2), whose state and records live
-in glemu/select.py.
+"""glFeedbackBuffer, glPassThrough (spec 5.3), with PyOpenGL's conventions; glRenderMode,
+which enters and leaves both feedback and selection (spec 5.2, glemu/select.py), is in
+glemu/render_mode.py.
 
 In GL_FEEDBACK mode nothing is rasterized: GLState.flush hands each batch to
 `feedback_batch`, which runs core/feedback.py's clipping, projection and culling and
@@ -28,7 +27,6 @@ from core import state as S
 
 from . import enums as E
 from ._call import Fail, check_enum, gl_call
-from .errors import GLError, raise_errors
 from .state import transform
 
 # Values per vertex (position, colour, texture) for each type (spec table 5.2).
@@ -84,42 +82,6 @@ def glFeedbackBuffer(st, size, type, buffer=None):
     view = buffer_view(buffer, np.float32, "f", "glFeedbackBuffer")
     f.buffer, f.owner, f.size, f.type = view, buffer, int(size), type
     return buffer
-
-
-@gl_call(kind="read", immediate=True)
-def glRenderMode(st, mode):
-    check_enum(mode, (E.GL_RENDER, E.GL_FEEDBACK, E.GL_SELECT))
-    from . import select   # here: select imports this module
-    f = _fb(st)
-    if mode == E.GL_FEEDBACK and f.buffer is None:
-        raise Fail(E.GL_INVALID_OPERATION)
-    if mode == E.GL_SELECT and select.select_state(st).buffer is None:
-        raise Fail(E.GL_INVALID_OPERATION)
-    old = st.render_mode
-    result = 0
-    if old == E.GL_FEEDBACK:
-        result = _finish(f)
-    elif old == E.GL_SELECT:
-        result = select.leave(st)
-    if mode == E.GL_SELECT:
-        select.enter(st)
-    st.render_mode = mode
-    f.chunks, f.count = [], 0
-    if old == E.GL_RENDER or not raise_errors():
-        return result
-    if result < 0:
-        raise GLError(E.GL_STACK_OVERFLOW, "glRenderMode", (mode,))
-    if old == E.GL_SELECT:
-        return select.parse_select(select.select_state(st).buffer, result)
-    return parse_feedback(f.buffer, result, f.type)
-
-
-def _finish(f):
-    """Copy the values into the user's buffer; the value count, or -1 if they overflowed it."""
-    values = np.concatenate(f.chunks) if f.chunks else np.zeros(0, np.float32)
-    n = min(len(values), f.size)
-    f.buffer[:n] = values[:n]
-    return len(values) if len(values) <= f.size else -1
 
 
 @gl_call(kind="read")
@@ -352,4 +314,4 @@ def _records(type, tokens, verts, counts, with_count=False):
     return out
 
 
-__all__ = ["glFeedbackBuffer", "glRenderMode", "glPassThrough"]
+__all__ = ["glFeedbackBuffer", "glPassThrough"]

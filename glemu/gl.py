@@ -1,8 +1,9 @@
 """OpenGL 1.x entry points with PyOpenGL's calling conventions.
 
-Each function validates, then stores state or hands a batch to core; the state record and
-its translation to core live in state.py, geometry in immediate.py and matrices.py,
-queries in queries.py.
+Each function validates, then stores state or hands a batch to core; the state record lives
+in state.py, its translation to core and the flush of pending batches in render.py, geometry
+in immediate.py and matrices.py, queries in queries.py. glemu's modules import downward
+only (the layers contract in pyproject.toml); this one sits above the features.
 """
 import sys
 
@@ -10,6 +11,7 @@ from core import accum, pipeline
 from core import state as S
 
 from . import enums as E
+from . import render  # noqa: F401  (fills the state record's hooks)
 from ._call import Fail, check_enum, gl_call
 from .enums import *  # noqa: F401,F403
 from .immediate import *  # noqa: F401,F403
@@ -22,6 +24,8 @@ from .matrices import *  # noqa: F401,F403
 from .matrices import __all__ as _matrices_all
 from .queries import *  # noqa: F401,F403
 from .queries import __all__ as _queries_all
+from .readback import *  # noqa: F401,F403
+from .render_mode import *  # noqa: F401,F403
 from .pixels import *  # noqa: F401,F403
 from .pixels import __all__ as _pixels_all
 from .texture import *  # noqa: F401,F403

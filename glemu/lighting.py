@@ -185,7 +185,7 @@ def _get_light(st, light, pname):
 
 def _as_returned(values, kind):
     """PyOpenGL's shape: an array, or a scalar for one value; kind 'f', 'i' or 'n' (colour)."""
-    from .queries import _to_int
+    from .conversions import _to_int
     if kind == "f":
         arr = np.array(values, np.float32)
     else:

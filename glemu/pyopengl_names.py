@@ -15,7 +15,7 @@ from ._call import gl_call
 from .matrices import glRotated, glScaled, glTranslated
 from .immediate import glNormal3d, glTexCoord2d
 from .pixels import glDrawPixels
-from .queries import glReadPixels
+from .readback import glReadPixels
 from .stipple import glGetPolygonStipple
 from .texture import (glGetTexImage, glTexImage1D, glTexImage2D, glTexParameterf, glTexParameterfv,
                       glTexParameteri, glTexSubImage1D, glTexSubImage2D)

@@ -1,17 +1,15 @@
-"""GL state of one context, with the spec's initial values, and its translation to core.
+"""GL state of one context, with the spec's initial values, and its pending batches.
 
-The GL-named state lives here; `pipeline_state()` derives core's state vectors from it
-(recomputed only after a change) with validated tables from GL enums to core codes.
+The GL-named state lives here, with the validated tables from GL enums to core codes.
+`pipeline_state()` gives core's state vectors for it (recomputed only after a change).
 Immediate-mode primitives drawn under unchanged state are merged into one pending batch,
-flushed when state changes or a result is read.
+flushed when state changes or a result is read. Building the pipeline state and drawing
+the pending batches need the feature modules (lighting, texturing, fog, feedback, ...),
+which import this one: glemu/render.py does both and reaches this record through HOOKS.
 """
-from itertools import accumulate, repeat
-from operator import is_, itemgetter
-
 import numpy as np
 
 from core import codes as C
-from core import pipeline, profiles
 from core import state as S
 
 from . import enums as E
@@ -67,6 +65,19 @@ MAX_STACK = {E.GL_MODELVIEW: 32, E.GL_PROJECTION: 32, E.GL_TEXTURE: 10}
 STENCIL_FRONT, STENCIL_BACK, STENCIL_BACK_EXT = 0, 1, 2
 
 
+class Hooks:
+    """What the state record needs from the modules above it, filled in by glemu/render.py
+    when glemu is imported, so that glemu's modules import downward only (the layers
+    contract in pyproject.toml), as Mesa's core reaches its drivers through ctx->Driver."""
+    new_lighting_state = None      # () -> the lighting record (glemu/lighting.py)
+    build_pipeline_state = None    # (GLState) -> core.state.PipelineState
+    flush_pending = None           # (GLState) -> None: draws, or feeds back, the pending batches
+    generate_texcoords = None      # (GLState, verts, normals, texcoords) -> glTexGen's coordinates
+
+
+HOOKS = Hooks()
+
+
 class StencilFace:
     """One face's stencil test and ops, with the spec's initial values."""
 
@@ -117,8 +128,7 @@ class GLState:
         self.texturing = False
         self.fogging = False
         # glLight, glLightModel, glMaterial, glColorMaterial (glemu/lighting.py).
-        from .lighting import LightingState   # here: lighting.py imports _call, which imports us
-        self.lighting = LightingState()
+        self.lighting = HOOKS.new_lighting_state()
         self.point_size = 1.0
         self.line_width = 1.0
         self.polygon_offset = (0.0, 0.0)
@@ -191,88 +201,8 @@ class GLState:
 
     def pipeline_state(self):
         if self._pipeline is None:
-            self._pipeline = self._build_pipeline_state()
+            self._pipeline = HOOKS.build_pipeline_state(self)
         return self._pipeline
-
-    def _build_pipeline_state(self):
-        fb = self.ctx.fb
-        ps = S.PipelineState()
-        i, f = ps.i, ps.f
-        en = self.enabled
-        vx, vy, vw, vh = self.viewport
-        x0, y0, x1, y1 = max(0, vx), max(0, vy), min(fb.width, vx + vw), min(fb.height, vy + vh)
-        if en[E.GL_SCISSOR_TEST]:
-            sx, sy, sw, sh = self.scissor
-            x0, y0, x1, y1 = max(x0, sx), max(y0, sy), min(x1, sx + sw), min(y1, sy + sh)
-        i[S.I_RECT_X0], i[S.I_RECT_Y0], i[S.I_RECT_X1], i[S.I_RECT_Y1] = x0, y0, x1, y1
-        i[S.I_PROFILE] = profiles.code(self.ctx.profile)   # not GL state: no attribute group saves it
-        f[S.F_VP_X], f[S.F_VP_Y], f[S.F_VP_W], f[S.F_VP_H] = vx, vy, vw, vh
-        f[S.F_DEPTH_NEAR], f[S.F_DEPTH_FAR] = self.depth_range
-        i[S.I_ALPHA_TEST] = en[E.GL_ALPHA_TEST]
-        i[S.I_ALPHA_FUNC] = COMPARE[self.alpha_func]
-        f[S.F_ALPHA_REF] = self.alpha_ref
-        i[S.I_STENCIL_TEST] = en[E.GL_STENCIL_TEST]
-        smax = (1 << fb.stencil_bits) - 1
-        back = STENCIL_BACK_EXT if en[E.GL_STENCIL_TEST_TWO_SIDE_EXT] else STENCIL_BACK
-        for face, sf in ((0, self.stencil_faces[STENCIL_FRONT]), (S.STENCIL_BACK, self.stencil_faces[back])):
-            i[S.I_STENCIL_FUNC + face] = COMPARE[sf.func]
-            # The reference is clamped to [0, 2^bits - 1] when used.
-            i[S.I_STENCIL_REF + face] = min(max(sf.ref, 0), smax)
-            i[S.I_STENCIL_VALUE_MASK + face] = sf.value_mask
-            i[S.I_STENCIL_SFAIL + face] = STENCIL_OPS[sf.fail]
-            i[S.I_STENCIL_ZFAIL + face] = STENCIL_OPS[sf.zfail]
-            i[S.I_STENCIL_ZPASS + face] = STENCIL_OPS[sf.zpass]
-            i[S.I_STENCIL_WRITE_MASK + face] = sf.write_mask
-        i[S.I_DEPTH_TEST] = en[E.GL_DEPTH_TEST]
-        i[S.I_DEPTH_FUNC] = COMPARE[self.depth_func]
-        i[S.I_DEPTH_WRITE] = self.depth_write
-        i[S.I_DEPTH_CLAMP] = en[E.GL_DEPTH_CLAMP]
-        i[S.I_BLEND] = en[E.GL_BLEND]
-        i[S.I_BLEND_SRC_RGB] = i[S.I_BLEND_SRC_A] = BLEND_FACTORS[self.blend_src]
-        i[S.I_BLEND_DST_RGB] = i[S.I_BLEND_DST_A] = BLEND_FACTORS[self.blend_dst]
-        f[S.F_BLEND_COLOR:S.F_BLEND_COLOR + 4] = self.blend_color
-        cm = self.color_mask
-        i[S.I_COLOR_WRITE] = (cm[0] * C.WRITE_R | cm[1] * C.WRITE_G | cm[2] * C.WRITE_B
-                              | (cm[3] and fb.alpha_bits > 0) * C.WRITE_A)
-        if self.draw_buffer == E.GL_NONE:
-            i[S.I_COLOR_WRITE] = 0
-        if en[E.GL_CULL_FACE]:
-            i[S.I_CULL] = {E.GL_FRONT: C.CULL_FRONT, E.GL_BACK: C.CULL_BACK,
-                           E.GL_FRONT_AND_BACK: C.CULL_ALL}[self.cull_face]
-        # GL stores rows bottom-up, so counter-clockwise in the window is positive area.
-        i[S.I_FRONT_POSITIVE] = self.front_face == E.GL_CCW
-        i[S.I_FLAT] = self.shade_model == E.GL_FLAT
-        # Two-sided lighting gives back faces their own colour (light_vertices makes it).
-        self.two_sided_color = bool(en[E.GL_LIGHTING] and self.lighting.two_side)
-        i[S.I_TWO_SIDED_COLOR] = self.two_sided_color
-        i[S.I_OFFSET_FILL] = en[E.GL_POLYGON_OFFSET_FILL]
-        # Line and point offsets apply to polygons drawn in line or point mode only, which
-        # glemu/polygon.py offsets itself: core's plain points and lines are never offset.
-        i[S.I_OFFSET_LINE] = 0
-        i[S.I_OFFSET_POINT] = 0
-        f[S.F_OFFSET_FACTOR], f[S.F_OFFSET_UNITS] = self.polygon_offset
-        # User clip planes: the mask here; their clip-space equations are written at flush
-        # (glemu/clipping.py), as they depend on the batch's projection.
-        i[S.I_CLIP_PLANES] = sum(1 << p for p in range(S.MAX_USER_PLANES) if en[E.GL_CLIP_PLANE0 + p])
-        f[S.F_POINT_SIZE] = self.point_size
-        f[S.F_LINE_WIDTH] = self.line_width
-        # GL conventions: pixel centres at +0.5, y up, clip z in [-w, w].
-        f[S.F_PIXEL_CENTER] = 0.5
-        f[S.F_Y_SIGN] = 1.0
-        f[S.F_Z_SCALE] = 0.5
-        f[S.F_Z_BIAS] = 0.5
-        f[S.F_Z_CLIP_MIN] = -1.0
-        # Logic op and the line and polygon stipples (glemu/logicop.py, glemu/stipple.py).
-        from . import logicop, stipple
-        logicop.apply_pipeline_state(self, ps)
-        stipple.apply_pipeline_state(self, ps)
-        # Texturing and fog (glemu/texture.py, glemu/fog.py); flush names their columns.
-        from . import fog, texture
-        self.texturing = texture.apply_pipeline_state(self, ps)
-        self.fogging = bool(en[E.GL_FOG])
-        if self.fogging:
-            fog.apply_pipeline_state(self, ps, 0)
-        return ps
 
     # --- buffers -------------------------------------------------------------------------
     def draw_color_buffers(self):
@@ -364,14 +294,12 @@ class GLState:
             self._clip_projection = proj
         self._pending_kind = kind
         if texgen_on:
-            from . import texgen     # generated coordinates replace the current ones (2.10.4)
+            # Generated coordinates replace the current ones (2.10.4).
             tv, tn, tt = verts, normals, texcoords
             if start is not None:
                 end = start + count
                 tv, tn, tt = verts[4 * start:4 * end], normals[start:end], texcoords[start:end]
-            with np.errstate(invalid="ignore", over="ignore"):     # non-finite vertices: see flush
-                texcoords = texgen.generate(self, tv, tn, tt, self.stacks[E.GL_MODELVIEW][-1],
-                                            texgen.generating(self))
+            texcoords = HOOKS.generate_texcoords(self, tv, tn, tt)
         stacks = self.stacks
         if texture_on and self.render_mode == E.GL_RENDER:
             tm = stacks[E.GL_TEXTURE][-1]
@@ -424,104 +352,7 @@ class GLState:
         # huge value can overflow): core drops the primitives they reach, so numpy's
         # RuntimeWarnings about them are kept from the user here.
         with np.errstate(invalid="ignore", over="ignore"):
-            self._flush_pending()
-
-    def _flush_pending(self):
-        kind = self._pending_kind
-        batches = self._pending
-        self._pending = []
-        self._pending_kind = None
-        self._pending_vertices = 0
-        has_quads = self._pending_quads
-        self._pending_quads = False
-        if self.begin_mode is None:
-            # Only these batches use immediate mode's lists: the next primitive starts new ones.
-            self.verts, self.vcolors, self.vnormals, self.vtexcoords = [], [], [], []
-        v = _stack(batches, 0, 4)
-        colors = _stack(batches, 1, 4)
-        nb = len(batches)
-        offsets = [0, *accumulate(map(itemgetter(10), batches))]
-        # Runs of batches under one matrix pair are transformed together.
-        mvps = list(map(itemgetter(4), batches))
-        if all(map(is_, mvps, repeat(mvps[0]))):
-            groups = [(0, offsets[-1], mvps[0], batches[0][5])]
-        else:
-            groups = []
-            start = 0
-            for k in range(1, nb + 1):
-                if k == nb or mvps[k] is not mvps[start]:
-                    groups.append((offsets[start], offsets[k], mvps[start], batches[start][5]))
-                    start = k
-        if len(groups) == 1:
-            clip = transform(v, groups[0][2])
-        else:
-            clip = np.empty_like(v)
-            for a, b, mvp, _ in groups:
-                clip[a:b] = transform(v[a:b], mvp)
-        attrs = None
-        if self.enabled[E.GL_LIGHTING]:
-            from .lighting import light_vertices
-            normals = _stack(batches, 2, 3)
-            attrs = light_vertices(self, v, normals, colors, groups, self.pending_material_runs)
-        if attrs is None:
-            # Colours are clamped per vertex, before rasterization (GL 1.x colour clamping).
-            attrs = np.clip(colors, 0.0, 1.0)
-        if nb == 1:
-            idx, prov = batches[0][6], batches[0][7]
-        else:
-            idx = _offset_concat(list(map(itemgetter(6), batches)), offsets)
-            prov = _offset_concat(list(map(itemgetter(7), batches)), offsets)
-        fb = self.ctx.fb
-        ps = self.pipeline_state()
-        if ps.i[S.I_CLIP_PLANES]:
-            from .clipping import apply_clip_planes
-            apply_clip_planes(self, ps, self._clip_projection)
-        if self.render_mode == E.GL_FEEDBACK:
-            from .feedback import feedback_batch   # here: feedback imports _call, which imports us
-            tex = transform(_stack(batches, 3, 4), self.stacks[E.GL_TEXTURE][-1])
-            edges = _edge_masks(batches) if kind == "triangles" else None
-            feedback_batch(self, ps, kind, clip, attrs, idx, prov, tex, edges)
-            return
-        if self.render_mode == E.GL_SELECT:
-            from .select import select_batch
-            select_batch(self, ps, kind, clip, attrs, idx, prov)
-            return
-        attrs = self._texture_fog_columns(ps, attrs, batches, v, groups)
-        if kind == "triangles" and self.polygon_mode != (E.GL_FILL, E.GL_FILL):
-            from .polygon import draw_polygons
-            edges = _edge_masks(batches)
-            self.each_draw_buffer(lambda color: draw_polygons(self, fb, ps, color, clip, attrs, idx, prov, edges))
-        elif kind == "triangles":
-            if has_quads:
-                from .quads import resplit
-                idx = resplit(batches, 9, offsets, idx, clip)
-            self.each_draw_buffer(lambda color: pipeline.draw_triangles(fb, ps, color, clip, attrs, idx, prov))
-        elif kind == "lines":
-            self.each_draw_buffer(lambda color: pipeline.draw_lines_batch(fb, ps, color, clip, attrs, idx, prov))
-        else:
-            self.each_draw_buffer(lambda color: pipeline.draw_points_batch(fb, ps, color, clip, attrs, idx))
-
-    def _texture_fog_columns(self, ps, attrs, batches, v, groups):
-        """Append the columns texturing and fog read after the colour columns (4, or 8 with
-        two-sided lighting): s, t, q (already through the texture matrix), then the fog
-        coordinate |z_eye|. Colour columns stay flat-shaded under GL_FLAT, these do not."""
-        if not (self.texturing or self.fogging):
-            return attrs
-        ncol = attrs.shape[1]
-        cols = [attrs]
-        ps.i[S.I_SMOOTH_FROM] = ncol
-        if self.texturing:
-            tc = _stack(batches, 3, 4)
-            ps.i[S.I_TEX_COL] = ncol
-            cols.append(tc[:, [0, 1, 3]])
-        if self.fogging:
-            ps.i[S.I_FOG_COL] = ncol + (3 if self.texturing else 0)
-            z = np.empty((len(v), 1))
-            for a, b, _, mv in groups:
-                z[a:b, 0] = np.abs(v[a:b] @ mv[2])
-            cols.append(z)
-        return np.ascontiguousarray(np.concatenate(cols, axis=1))
-
+            HOOKS.flush_pending(self)
 
 _IDENTITY = np.eye(4)
 # The names submit() looks up for every primitive, bound once.
@@ -534,77 +365,6 @@ _PROJECTION, _MODELVIEW = E.GL_PROJECTION, E.GL_MODELVIEW
 _ENUM_NAMES = {getattr(E, n): n[3:] for n in (
     "GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL", "GL_GREATER", "GL_NOTEQUAL", "GL_GEQUAL", "GL_ALWAYS",
     "GL_KEEP", "GL_ZERO", "GL_REPLACE", "GL_INCR", "GL_DECR", "GL_INVERT", "GL_INCR_WRAP", "GL_DECR_WRAP")}
-
-
-def _edge_masks(batches):
-    """The per-triangle polygon edge masks of triangle batches (glemu/polygon.py)."""
-    from .polygon import ALL_EDGES
-    return np.concatenate([np.full(len(b[6]), ALL_EDGES, np.uint8) if b[8] is None else b[8]
-                           for b in batches])
-
-
-def _stack(batches, field, width):
-    """One (n, width) array of a per-vertex field over all batches. A field is an array,
-    or in immediate mode's batches (start not None) a list whose rows start..start + count
-    are the batch's (positions flat, the others tuples); consecutive primitives share the
-    lists, so a flush usually converts one list at once."""
-    k = 4 if field == 0 else 1
-    first = batches[0]
-    f0 = first[field]
-    if isinstance(f0, list) and first[11] is not None:
-        if all(map(is_, map(itemgetter(field), batches), repeat(f0))):
-            s = first[11]
-            e = batches[-1][11] + batches[-1][10]
-            if e - s == sum(map(itemgetter(10), batches)):     # the rows follow on: one run
-                return _rows(f0 if s == 0 and len(f0) == e * k else f0[s * k:e * k], width)
-    parts = []
-    run = None      # [list, first row, end row] of consecutive immediate-mode batches
-    for b in batches:
-        f = b[field]
-        if isinstance(f, list) and b[11] is not None:
-            s, e = b[11], b[11] + b[10]
-            if run is not None and run[0] is f and run[2] == s:
-                run[2] = e
-                continue
-            if run is not None:
-                parts.append(_rows(run[0][run[1] * k:run[2] * k], width))
-            run = [f, s, e]
-            continue
-        if run is not None:
-            parts.append(_rows(run[0][run[1] * k:run[2] * k], width))
-            run = None
-        parts.append(np.asarray(f, np.float64).reshape(-1, width))
-    if run is not None:
-        parts.append(_rows(run[0][run[1] * k:run[2] * k], width))
-    return np.concatenate(parts)
-
-
-def _rows(items, width):
-    """(n, width) float64 rows of an immediate-mode list: flat numbers, or tuples."""
-    first = items[0] if items else None
-    if type(first) is tuple and len(first) == width and items.count(first) == len(items) and \
-            (0.0 not in first or all(map(is_, items, repeat(first)))):
-        # One value for all (the usual colour, normal, texture coordinates): every item
-        # equals it, and where it has a zero, is it (so no -0.0 hides among 0.0).
-        out = np.empty((len(items), width))
-        out[:] = first
-        return out
-    return np.array(items, np.float64).reshape(-1, width)
-
-
-def _offset_concat(arrays, offsets):
-    """np.concatenate([a + o for a, o in zip(arrays, np.int64 offsets)]) in a few numpy
-    calls: the per-batch index arrays of a flush, made flush-global."""
-    a0 = arrays[0]
-    starts = np.array(offsets[:-1], np.int64)
-    if all(map(is_, arrays, repeat(a0))):
-        # One primitive repeated (a run of triangles, of quads): one broadcast sum.
-        starts = starts.reshape((-1,) + (1,) * a0.ndim)
-        return (a0 + starts).reshape((-1,) + a0.shape[1:])
-    out = np.concatenate(arrays)
-    out = out.astype(np.result_type(out.dtype, np.int64), copy=False)
-    out += np.repeat(starts, list(map(len, arrays))).reshape((-1,) + (1,) * (out.ndim - 1))
-    return out
 
 
 def transform(v, m):

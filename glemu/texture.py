@@ -585,7 +585,7 @@ def glGetTexImage(st, target, level, format, type, array=None):
     components]) over the rows in memory order, (width[, components]) for 1D. GL 1.1 6.1.4
     (table 6.1): a luminance or intensity texel reads as R with G = B = 0, missing alpha
     (intensity's too) as 1."""
-    from .queries import _COLOR_FORMATS, _TYPES as READ_TYPES, color_pixels
+    from .readback import _COLOR_FORMATS, _TYPES as READ_TYPES, color_pixels
     check_enum(target, (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D))
     if format not in _COLOR_FORMATS or type not in READ_TYPES:
         raise Fail(E.GL_INVALID_ENUM)
