@@ -68,6 +68,9 @@ Errors
 from .callbacks import *  # noqa: F401,F403
 from .capture import Frame  # noqa: F401
 from .enums import *  # noqa: F401,F403
+# Bitmap and stroke fonts: handles and the glutBitmap*/glutStroke* calls.
+from .fonts import *  # noqa: F401,F403
+from .fonts import BitmapFont, StrokeFont  # noqa: F401
 from .initialization import *  # noqa: F401,F403
 from .mainloop import *  # noqa: F401,F403
 from .mainloop import HeadlessRun, last_run, reset  # noqa: F401

@@ -53,13 +53,6 @@ EXCEPTIONS = {
     "gluBuild1DMipmapLevels", "gluBuild2DMipmapLevels", "gluBuild3DMipmapLevels", "gluBuild3DMipmaps",
     # GLU 1.0 spellings of the tessellator object type (glemu has GLUtesselator).
     "GLUtesselatorObj", "GLUtriangulatorObj",
-    # GLUT fonts: glemu has no font data (bitmap and stroke fonts are the system's in GLUT).
-    "GLUT_BITMAP_8_BY_13", "GLUT_BITMAP_9_BY_15", "GLUT_BITMAP_HELVETICA_10",
-    "GLUT_BITMAP_HELVETICA_12", "GLUT_BITMAP_HELVETICA_18", "GLUT_BITMAP_TIMES_ROMAN_10",
-    "GLUT_BITMAP_TIMES_ROMAN_24", "GLUT_STROKE_MONO_ROMAN", "GLUT_STROKE_ROMAN",
-    "glutBitmapCharacter", "glutBitmapWidth", "glutBitmapLength", "glutBitmapString",
-    "glutBitmapHeight", "glutStrokeCharacter", "glutStrokeWidth", "glutStrokeLength",
-    "glutStrokeString", "glutStrokeHeight",
     # GLUT windows glemu's headless window system does not model: subwindows, overlays,
     # colour-index colormaps, game mode, video resizing, forced joystick polls.
     "glutCreateSubWindow", "glutEstablishOverlay", "glutRemoveOverlay", "glutShowOverlay",
