@@ -285,6 +285,10 @@ _PIXEL_STORE = (E.GL_PACK_ALIGNMENT, E.GL_UNPACK_ALIGNMENT, E.GL_PACK_ROW_LENGTH
                 E.GL_PACK_SKIP_PIXELS, E.GL_UNPACK_ROW_LENGTH, E.GL_UNPACK_SKIP_ROWS,
                 E.GL_UNPACK_SKIP_PIXELS, E.GL_PACK_SWAP_BYTES, E.GL_PACK_LSB_FIRST,
                 E.GL_UNPACK_SWAP_BYTES, E.GL_UNPACK_LSB_FIRST)
+# The pixel store queries (GL 1.1 tables 6.17, 6.18); a value never set has its initial one.
+for _p in _PIXEL_STORE:
+    _GETTERS[_p] = ("i", (lambda p, initial: lambda st: (st.pixel_store.get(p, initial),))(
+        _p, 4 if _p in (E.GL_PACK_ALIGNMENT, E.GL_UNPACK_ALIGNMENT) else 0))
 
 
 @gl_call(immediate=True)
