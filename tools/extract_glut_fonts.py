@@ -26,8 +26,13 @@ Where freeglut's data differs from GLUT 3.7's (glut_8x13.c ... glut_roman.c):
     set bits at the same pixels, except where a glyph's ink would lie outside that box
     (left of the pen or right of the advance), which freeglut's generator cut off.
     Spot checks against GLUT 3.7's tables (Helvetica 10: 'A', 'E', '@', ','; 8x13: 1,
-    0xB8, 0xFF) give the same pixels at the same advance; the 8x13 glyph 2 (a
-    checkerboard) differs: freeglut's X font has it one row taller, in the other phase.
+    0xB8, 0xFF; Times Roman 24: 'A', 'M', '@', '1', ')', '$') give the same pixels at the
+    same advance. Two differ: the 8x13 glyph 2 (a checkerboard), which freeglut's X font
+    has one row taller and in the other phase, and Times Roman 24's '/', whose ink GLUT
+    3.7 starts one pixel left of the pen (xorig 1), which freeglut's box cannot hold: its
+    '/' is moved right and one pixel shorter. Expect the same for other glyphs whose ink
+    overhangs the pen or the advance (Times more than the others); all advances checked
+    are GLUT 3.7's.
   - Which codes have a glyph: freeglut has one for every code 0..255 (X's default glyph,
     a dotted box, or a blank where the X font has none); GLUT 3.7 has NULL entries, which
     draw nothing and have width 0. GLUT 3.7's tables (glut_8x13.c, glut_hel10.c; the

@@ -53,6 +53,10 @@ def test_widths_are_glut_37_advances():
     hel10 = {"A": 7, "E": 7, "@": 11, ",": 3, " ": 3, "1": 6, ":": 3}
     for ch, adv in hel10.items():
         assert glutBitmapWidth(GLUT_BITMAP_HELVETICA_10, ch) == adv, ch
+    # glut_tr24.c.
+    tr24 = {"A": 17, "M": 22, "@": 22, "1": 12, "/": 7, "$": 12, " ": 6, "H": 19, "?": 11}
+    for ch, adv in tr24.items():
+        assert glutBitmapWidth(GLUT_BITMAP_TIMES_ROMAN_24, ch) == adv, ch
     # The proportional fonts start at the space and have no glyphs for 127..159.
     for font in BITMAP_FONTS[2:]:
         assert all(glutBitmapWidth(font, c) == 0 for c in list(range(32)) + list(range(127, 160)))
