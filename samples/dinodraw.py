@@ -24,8 +24,9 @@ Differences from the C program, all forced by Python:
     added when glutGet(GLUT_WINDOW_NUM_SAMPLES) > 0, which is never here).
   - W / 2 is W // 2 (C's integer division); Quit raises SystemExit (exit(0)).
 
-Run: python samples/dinodraw.py [-geometry WxH] (writes out/dinodraw.png; 600x300 by
-default; menu values: 1 toggle right light, 2 toggle left light, 4 full screen, 5 quit;
+Run: python samples/dinodraw.py (writes out/dinodraw.png; the window is 600x300: main()
+calls glutInitWindowSize after glutInit, which overrides -geometry in GLUT 3.7 too, so
+GLEMU_KEYS="reshape:300x150" resizes it instead; menu values: 1 toggle right light, 2 toggle left light, 4 full screen, 5 quit;
 a left-button drag spins the dinosaur, with shift it scales:
 GLEMU_KEYS="mouse:left:down:100:150 motion:130:150 mouse:left:up:130:150" starts a spin,
 see docs/glut.md). Uses only GL, GLU and GLUT names: with `from OpenGL.GL import *`,
