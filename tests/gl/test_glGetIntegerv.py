@@ -164,3 +164,19 @@ def test_state_enum_values():
     assert (GL_STENCIL_FUNC, GL_STENCIL_VALUE_MASK, GL_STENCIL_FAIL, GL_STENCIL_PASS_DEPTH_FAIL,
             GL_STENCIL_PASS_DEPTH_PASS, GL_STENCIL_REF, GL_STENCIL_WRITEMASK, GL_STENCIL_BITS,
             GL_STENCIL_CLEAR_VALUE) == (0x0B92, 0x0B93, 0x0B94, 0x0B95, 0x0B96, 0x0B97, 0x0B98, 0x0D57, 0x0B91)
+
+
+def test_pixel_store_state(ctx):
+    """GL 1.1 tables 6.17/6.18: alignments start at 4, the rest at 0 / GL_FALSE; each reads
+    back what glPixelStorei set (GLUT's bitmap fonts save and restore the unpack six)."""
+    names = (GL_PACK_SWAP_BYTES, GL_PACK_LSB_FIRST, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS,
+             GL_PACK_SKIP_PIXELS, GL_PACK_ALIGNMENT, GL_UNPACK_SWAP_BYTES, GL_UNPACK_LSB_FIRST,
+             GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_ALIGNMENT)
+    initial = [0, 0, 0, 0, 0, 4] * 2
+    assert [int(glGetIntegerv(n)) for n in names] == initial
+    values = [1, 1, 7, 2, 3, 8, 1, 0, 5, 1, 9, 2]
+    for n, v in zip(names, values):
+        glPixelStorei(n, v)
+    assert [int(glGetIntegerv(n)) for n in names] == values
+    assert bool(glGetBooleanv(GL_PACK_SWAP_BYTES)) and not bool(glGetBooleanv(GL_UNPACK_LSB_FIRST))
+    assert float(glGetFloatv(GL_UNPACK_ROW_LENGTH)) == 5.0
