@@ -15,8 +15,9 @@ GL_EQUAL depth where the stencil count is 0 (outside every volume).
 
 The seed counts on depth pass (front faces INCR, back faces DECR where the volume is in
 front of the scene). That breaks when the eye is inside a volume, or the near plane cuts
-one: the count starts one short, and the shadow turns inside out. The robust recipe,
-and this program's default:
+one: the count starts one short. Key 'z' counts so (with the wrapping ops, as every mode
+here): with the eye inside, the true shadow counts 0 and the lit floor -1 (255), so the
+shadow turns inside out. The robust recipe, and this program's default:
   - depth-fail counting (back faces INCR where the volume lies BEHIND the scene, front
     faces DECR), which needs closed (capped) volumes and does not care where the eye is;
   - a projection with the far plane at infinity (or, key 'f', an ordinary frustum with
