@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from glemu import glut
 import samplehelp
 from samplehelp import read_stencil, run_headless
 from oracle import requires_mesa, run_glemu, run_mesa
