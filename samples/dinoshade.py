@@ -19,11 +19,20 @@ Differences from the C program, all forced by Python:
   - Escape raises SystemExit (exit(0)); PyOpenGL passes keys as one-byte bytes.
   - reportSpeed guards the division by a zero frame time (the virtual clock can stand still).
 
+Addition to the C program: menu entry 13, "Toggle shadow depth writes" (depthWriteShadow),
+draws the shadow with glDepthMask(GL_FALSE). The seed's double-blended dark spots come from
+overlapping shadow polygons whose coplanar depths a rasterizer rounds apart, so a second
+fragment sometimes passes GL_LESS; glemu gives them equal depths, and the depth test alone
+would hide the spots. Without depth writes every overlap reaches the blend, and turning
+shadow stenciling off (8) shows the spots on glemu too, while with it each pixel still
+blends once.
+
 Run: python samples/dinoshade.py [-geometry WxH] [-linear] [-mipmap] [-ext]
 (writes out/dinoshade.png; menu values: 1 motion, 2 light, 3 texture, 4 shadows,
 5 reflection, 6 dinosaur, 7 reflection stenciling, 8 shadow stenciling, 9 shadow offset,
-10 positional light, 11 directional light, 12 performance; GLEMU_KEYS="menu:1 menu:8"
-stops the motion and then turns shadow stenciling off, see docs/glut.md). Uses only GL, GLU and GLUT names: with
+10 positional light, 11 directional light, 12 performance, 13 shadow depth writes;
+GLEMU_KEYS="menu:1 menu:8" stops the motion and then turns shadow stenciling off, see
+docs/glut.md). Uses only GL, GLU and GLUT names: with
 `from OpenGL.GL import *`, `from OpenGL.GLU import *`, `from OpenGL.GLUT import *`
 instead of `from glemu import *` it runs on PyOpenGL.
 """
@@ -66,6 +75,8 @@ renderShadow, renderDinosaur, renderReflection = 1, 1, 1
 linearFiltering, useMipmaps, useTexture = 0, 0, 1
 reportSpeed = 0
 animation = 1
+# Addition (not in dinoshade.c): the shadow pass may leave the depth buffer alone.
+depthWriteShadow = 1
 lightSwitch = GL_TRUE
 directionalLight = 1
 forceExtension = 0
@@ -485,11 +496,21 @@ def redraw():
         glDisable(GL_LIGHTING)  # Force the 50% black.
         glColor4f(0.0, 0.0, 0.0, 0.5)
 
+        # Addition: with shadow depth writes off, a second shadow fragment on a pixel is
+        # not rejected by the first one's depth, so only the stencil keeps it from
+        # blending again (an exact rasterizer gives coplanar overlapping polygons equal
+        # depths, and GL_LESS alone would hide the double blending).
+        if not depthWriteShadow:
+            glDepthMask(GL_FALSE)
+
         glPushMatrix()
         # Project the shadow.
         glMultMatrixf(floorShadow)
         drawDinosaur()
         glPopMatrix()
+
+        if not depthWriteShadow:
+            glDepthMask(GL_TRUE)
 
         glDisable(GL_BLEND)
         glEnable(GL_LIGHTING)
@@ -595,13 +616,13 @@ def idle():
 
 (M_NONE, M_MOTION, M_LIGHT, M_TEXTURE, M_SHADOWS, M_REFLECTION, M_DINOSAUR,
  M_STENCIL_REFLECTION, M_STENCIL_SHADOW, M_OFFSET_SHADOW,
- M_POSITIONAL, M_DIRECTIONAL, M_PERFORMANCE) = range(13)
+ M_POSITIONAL, M_DIRECTIONAL, M_PERFORMANCE, M_DEPTH_WRITE_SHADOW) = range(14)
 
 
 def controlLights(value):
     global animation, lightSwitch, useTexture, renderShadow, renderReflection
     global renderDinosaur, stencilReflection, stencilShadow, offsetShadow
-    global directionalLight, reportSpeed
+    global directionalLight, reportSpeed, depthWriteShadow
     if value == M_NONE:
         return
     elif value == M_MOTION:
@@ -636,6 +657,8 @@ def controlLights(value):
         directionalLight = 1
     elif value == M_PERFORMANCE:
         reportSpeed = 1 - reportSpeed
+    elif value == M_DEPTH_WRITE_SHADOW:
+        depthWriteShadow = 1 - depthWriteShadow
     glutPostRedisplay()
 
 
@@ -726,6 +749,7 @@ def main(argv):
     glutAddMenuEntry("Directional light", M_DIRECTIONAL)
     glutAddMenuEntry("-----------------------", M_NONE)
     glutAddMenuEntry("Toggle performance", M_PERFORMANCE)
+    glutAddMenuEntry("Toggle shadow depth writes", M_DEPTH_WRITE_SHADOW)  # addition
     glutAttachMenu(GLUT_RIGHT_BUTTON)
     makeDinosaur()
 

@@ -6,7 +6,7 @@ Buffers: colour from the captured frame (last_run().images, flipped here to GL's
 bottom-up rows), stencil with glReadPixels after glutMainLoop returns (windows stay).
 Menu values (the C enum's order): 1 motion, 3 texture, 4 shadows, 5 reflection,
 6 dinosaur, 7 reflection stenciling, 8 shadow stenciling, 9 shadow offset,
-10 positional light.
+10 positional light, 13 shadow depth writes (an addition to the C program).
 The program animates by default (idle callback); every scripted run starts with "menu:1"
 (motion off) so that runs with different events show the same light and jump."""
 import pathlib
@@ -128,6 +128,28 @@ def test_shadow_is_blended_once_on_the_floor(monkeypatch, view):
     assert (stencil == 3).sum() > 3000
 
 
+def test_stencil_not_the_depth_test_blends_the_shadow_once(monkeypatch):
+    """The seed's dark spots (Not Quite So Easy (1)) on glemu: with the shadow's depth
+    writes off (menu 13) the depth test no longer rejects a second coplanar shadow fragment,
+    so the overlapping parts of the projected dinosaur (arms and legs over the body, seen
+    with the side light) blend twice without shadow stenciling (menu 8), and exactly once
+    with it: the stencil removes them."""
+    keys = STOP + SIDE_LIGHT + ["menu:13"]
+    (base, _, _), (good, stencil, _), (bad, _, _) = runs(
+        monkeypatch, keys + ["menu:4"], keys, keys + ["menu:8"])
+    shadow = changed(good, base)
+    assert shadow.sum() > 300
+    assert blended(good[shadow], base[shadow], 0.5).all()
+    assert (stencil[shadow] == 2).all()
+    # Without the stencil the same pixels darken, some of them twice (25% left) or more.
+    spots = changed(bad, base)
+    assert (spots == shadow).all()
+    once = blended(bad, base, 0.5)
+    twice = blended(bad, base, 0.75) & ~once & (base.max(axis=-1) > 20)
+    assert (twice & spots).sum() > 50
+    assert (bad[spots & ~once] <= good[spots & ~once]).all()
+
+
 def test_shadow_stays_on_the_top_of_the_floor(monkeypatch):
     """Seen from below, the shadow must not show on the floor's blue bottom: only the top
     (front-facing from above) set stencil 3. With shadow stenciling off (menu 8) it does:
@@ -223,6 +245,19 @@ def test_unstenciled_shadow_double_blends_on_mesa():
         assert shadow.sum() > 300
         double = blended(s[shadow], base[shadow], 0.75) & (base[shadow].max(axis=-1) > 20)
         assert double.any() == expect_double
+
+
+@requires_mesa
+def test_unstenciled_shadow_without_depth_writes_double_blends_on_mesa():
+    """The same on the reference: with the shadow's depth writes off (menu 13) the spots
+    come and go with shadow stenciling alone."""
+    base = on_mesa(dict(SIDE, renderShadow=0)).color[..., :3].astype(int)
+    for stencil_shadow, expect_double in ((1, 0), (0, 50)):
+        s = on_mesa(dict(SIDE, depthWriteShadow=0, stencilShadow=stencil_shadow)).color[..., :3].astype(int)
+        shadow = changed(s, base)
+        assert shadow.sum() > 300
+        double = blended(s, base, 0.75) & ~blended(s, base, 0.5) & (base.max(axis=-1) > 20)
+        assert ((double & shadow).sum() > expect_double) == bool(expect_double)
 
 
 @requires_mesa
