@@ -138,6 +138,23 @@ def test_heads_up_key_shows_red_floor(monkeypatch, tmp_path):
     assert red(after) > 200  # the red floor of the middle room
 
 
+def test_heads_up_view_without_stencil_shows_the_reflections_outside_the_room(monkeypatch, tmp_path):
+    """The heads-up view is the C program's own look without the stencil test: from above,
+    the reflected rooms, spheres and cones drawn at every level lie beside the real room
+    (the red floor), where no mirror is; with the stencil (the normal view,
+    test_reflections_only_inside_the_mirror_levels) each is kept inside its mirror."""
+    im = run_headless(monkeypatch, SAMPLE, keys=["h"], frames=3).images[1][..., :3].astype(int)
+    red = (im[..., 0] > 200) & (im[..., 1] < 30) & (im[..., 2] < 30)
+    orange = (im[..., 0] > 150) & (im[..., 1] > 40) & (im[..., 1] < 0.7 * im[..., 0]) & (im[..., 2] < 40)
+    blue = (im[..., 2] > 120) & (im[..., 0] < 30)
+    room = np.nonzero(red.any(axis=0))[0]
+    for shown in (orange, blue):
+        xs = np.nonzero(shown)[1]
+        left, right = xs < room.min(), xs > room.max()
+        # copies on both sides of the real room
+        assert left.sum() > 20 and right.sum() > 20
+
+
 def test_stencil_levels_are_nested_inside_the_mirrors():
     frame = draw_frame()
     stencil = frame.stencil.astype(int)
