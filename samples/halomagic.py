@@ -13,9 +13,18 @@ Differences from the C program, all forced by Python:
     defined (any 1.1 header); it is left out here. -ext then selects MISSING.
   - Escape raises SystemExit (exit(0)); PyOpenGL passes keys as one-byte bytes.
 
+Addition to the C program (as in samples/dinoshade.py): menu entry 16, "Toggle shadow
+depth writes" (depthWriteShadow), draws the shadow with glDepthMask(GL_FALSE). The seed's
+double-blended spots need a second shadow fragment to pass GL_LESS, which glemu's equal
+depths of coplanar polygons never allow; without depth writes every overlap reaches the
+blend, so turning shadow stenciling off (11) shows them, and with it each pixel blends once.
+
 Run: python samples/halomagic.py [-geometry WxH] [-linear] [-mipmap] [-ext]
 (writes out/halomagic.png; GLEMU_KEYS="SPACE" and GLEMU_FRAMES=16 show the halo growing,
-GLEMU_KEYS="menu:8 menu:7" turns on reflection and shadows; see docs/glut.md).
+GLEMU_KEYS="menu:8 menu:7" turns on reflection and shadows; menu values: 1 halo blending,
+2 show halo, 3 switch model, 4 motion, 5 light, 6 texture, 7 shadows, 8 reflection,
+9 object, 10 reflection stenciling, 11 shadow stenciling, 12 shadow offset, 13 positional
+light, 14 directional light, 15 performance, 16 shadow depth writes; see docs/glut.md).
 Uses only GL, GLU and GLUT names: with `from OpenGL.GL import *`, `from OpenGL.GLU
 import *`, `from OpenGL.GLUT import *` instead of `from glemu import *` it runs on PyOpenGL.
 """
@@ -62,6 +71,8 @@ renderShadow, renderDinosaur, renderReflection = 0, 1, 0
 linearFiltering, useMipmaps, useTexture = 0, 0, 0
 reportSpeed = 0
 animation = 0
+# Addition (not in halomagic.c): the shadow pass may leave the depth buffer alone.
+depthWriteShadow = 1
 lightSwitch = GL_TRUE
 directionalLight = 1
 forceExtension = 0
@@ -588,6 +599,12 @@ def redraw():
         glDisable(GL_LIGHTING)  # Force the 50% black.
         glColor4f(0.0, 0.0, 0.0, 0.5)
 
+        # Addition: with shadow depth writes off, a second shadow fragment on a pixel is
+        # not rejected by the first one's depth, so only the stencil keeps it from
+        # blending again (see the docstring).
+        if not depthWriteShadow:
+            glDepthMask(GL_FALSE)
+
         glPushMatrix()
         # Project the shadow.
         glMultMatrixf(floorShadow)
@@ -597,6 +614,9 @@ def redraw():
         glPopMatrix()
         drawPillar()
         glPopMatrix()
+
+        if not depthWriteShadow:
+            glDepthMask(GL_TRUE)
 
         glDisable(GL_BLEND)
         glEnable(GL_LIGHTING)
@@ -753,13 +773,13 @@ def idle():
 (M_NONE, M_BLENDED_HALO, M_SHOW_HALO, M_SWITCH_MODEL, M_MOTION, M_LIGHT,
  M_TEXTURE, M_SHADOWS, M_REFLECTION, M_DINOSAUR,
  M_STENCIL_REFLECTION, M_STENCIL_SHADOW, M_OFFSET_SHADOW,
- M_POSITIONAL, M_DIRECTIONAL, M_PERFORMANCE) = range(16)
+ M_POSITIONAL, M_DIRECTIONAL, M_PERFORMANCE, M_DEPTH_WRITE_SHADOW) = range(17)
 
 
 def controlLights(value):
     global currentModel, haloScale, blendedHalo, animation, lightSwitch, useTexture
     global renderShadow, renderReflection, renderDinosaur, stencilReflection
-    global stencilShadow, offsetShadow, directionalLight, reportSpeed
+    global stencilShadow, offsetShadow, directionalLight, reportSpeed, depthWriteShadow
     if value == M_NONE:
         return
     elif value == M_SWITCH_MODEL:
@@ -800,6 +820,8 @@ def controlLights(value):
         directionalLight = 1
     elif value == M_PERFORMANCE:
         reportSpeed = 1 - reportSpeed
+    elif value == M_DEPTH_WRITE_SHADOW:
+        depthWriteShadow = 1 - depthWriteShadow
     glutPostRedisplay()
 
 
@@ -898,6 +920,7 @@ def main(argv):
     glutAddMenuEntry("Directional light", M_DIRECTIONAL)
     glutAddMenuEntry("-----------------------", M_NONE)
     glutAddMenuEntry("Toggle performance", M_PERFORMANCE)
+    glutAddMenuEntry("Toggle shadow depth writes", M_DEPTH_WRITE_SHADOW)  # addition
     glutAttachMenu(GLUT_RIGHT_BUTTON)
     makeDinosaur()
 

@@ -177,6 +177,27 @@ def test_stenciled_shadow_is_blended_once_on_the_floor(monkeypatch, tmp_path, vi
     assert ((floor & ((stencil & 2) == 0)) == shadow).all()
 
 
+def test_stencil_not_the_depth_test_blends_the_shadow_once(monkeypatch, tmp_path):
+    """The seed's dark spots on glemu: with the shadow's depth writes off (menu 16, an
+    addition) the depth test no longer rejects a second coplanar shadow fragment, so where
+    the projected parts overlap the shadow blends twice without shadow stenciling (menu 11),
+    and once with it."""
+    keys = SIDE_LIGHT + ["menu:8", "menu:16"]
+    base, _, _ = run_sample(monkeypatch, tmp_path, keys)
+    glut.reset()
+    good, _, _ = run_sample(monkeypatch, tmp_path, keys + ["menu:7"])
+    glut.reset()
+    bad, _, _ = run_sample(monkeypatch, tmp_path, keys + ["menu:7", "menu:11"])
+    shadow = changed(good, base)
+    assert shadow.sum() > 300
+    assert blended_once(good[shadow], base[shadow], 0.5).all()
+    spots = changed(bad, base)
+    assert (spots == shadow).all()
+    once = blended_once(bad, base, 0.5)
+    twice = blended_once(bad, base, 0.75) & ~once & (base.max(axis=-1) > 20)
+    assert (twice & spots).sum() > 50
+
+
 # ------------------------------------------------------------------ the same redraw() on Mesa
 def sample_scene(settings, on_mesa):
     """The sample's own main() (GL setup) and redraw() with `settings` assigned to its
