@@ -80,7 +80,8 @@ def keys(text):
 
 # dinoshade's menu (values of its C enum): 1 motion, 4 shadows, 7 reflection stenciling,
 # 8 shadow stenciling, 9 shadow offset, 13 shadow depth writes (an addition). A left drag
-# upwards lowers the eye; a middle drag turns the light (as in tests/samples/test_dinoshade.py).
+# upwards lowers the eye, downwards raises it; a middle drag turns the light (as in
+# tests/samples/test_dinoshade.py; halomagic's mouse is the same).
 STOP = keys("menu:1")
 LOW_VIEW = keys("mouse:left:down:75:75 motion:75:48 mouse:left:up:75:48")
 SIDE_LIGHT = keys("mouse:left:down:75:75 motion:75:115 mouse:left:up:75:115 "
@@ -103,10 +104,11 @@ ENTRIES = (
                       "the mirrored dinosaur hangs below the floor's edge; stencil",
                       Run(STOP + LOW_VIEW), Run(STOP + LOW_VIEW + keys("menu:7")), stencil=True),
            Comparison("shadow",
-                      "shadow without depth writes (menu 13), stenciled: blended once; "
-                      "shadow stenciling off (menu 8): dark spots where parts overlap; stencil",
-                      Run(STOP + SIDE_LIGHT + keys("menu:13")),
-                      Run(STOP + SIDE_LIGHT + keys("menu:13 menu:8")), stencil=True),
+                      "texture off (menu 3), shadow without depth writes (13), stenciled: "
+                      "blended once; shadow stenciling off (8): dark spots where parts "
+                      "overlap; stencil",
+                      Run(STOP + SIDE_LIGHT + keys("menu:3 menu:13")),
+                      Run(STOP + SIDE_LIGHT + keys("menu:3 menu:13 menu:8")), stencil=True),
            Comparison("offset",
                       "shadow lifted by polygon offset; offset off (menu 9): it loses the depth "
                       "test to the coplanar floor",
@@ -117,7 +119,12 @@ ENTRIES = (
           "object is, so that the enlarged halo draws only around it (NOTEQUAL), one for the "
           "shadow",
           (Comparison("halo", "halo after the space bar; stencil",
-                      Run(keys("SPACE"), frames=16), stencil=True),)),
+                      Run(keys("SPACE"), frames=16), stencil=True),
+           Comparison("shadow",
+                      "reflection (menu 8) and shadow (7) without depth writes (16), stenciled: "
+                      "blended once; shadow stenciling off (11): dark spots; stencil",
+                      Run(SIDE_LIGHT + keys("menu:8 menu:16 menu:7")),
+                      Run(SIDE_LIGHT + keys("menu:8 menu:16 menu:7 menu:11")), stencil=True))),
     Entry("multimirror",
           "recursive reflections between two facing mirrors",
           "each mirror INCRements the level it is seen at, and the room reflected in it draws "
