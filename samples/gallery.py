@@ -216,11 +216,14 @@ ENTRIES = (
 @contextlib.contextmanager
 def _program(sample):
     """sys.argv, os.environ and the current directory as they were, after a sample ran
-    (some set GLEMU_* defaults in their __main__ block); samples/ importable (d3dutil)."""
+    (some set GLEMU_* defaults in their __main__ block); samples/ importable (d3dutil).
+    The run sees no GLEMU_* variables and the default precision profile, so the pictures
+    are the same whatever the caller's environment."""
     saved = sys.argv[:], dict(os.environ), os.getcwd(), sys.path[:]
     sys.path.insert(0, str(SAMPLES))
     for name in [n for n in os.environ if n.startswith("GLEMU_")]:
         del os.environ[name]
+    os.environ["STENCILEMU_PROFILE"] = "exact"
     try:
         yield SAMPLES / f"{sample}.py"
     finally:
@@ -242,23 +245,28 @@ def render(sample, run, size, workdir):
             present.reset()
             present.configure_headless(frames=run.frames or 1, **settings)
             sys.argv = [str(path), "-geometry", f"{size}x{size}", *run.argv]
-            try:
-                runpy.run_path(str(path), run_name="__main__")
-            except SystemExit as exit_:
-                if exit_.code:
-                    raise RuntimeError(f"{sample} exited with {exit_.code}")
-            present.reset()
         else:
             glut.reset()
             events = [f"reshape:{size}x{size}", *run.keys]
             glut.configure_headless(keys=events, frames=run.frames or 1 + len(events), **settings)
             sys.argv = [str(path), *run.argv]
+        try:
             runpy.run_path(str(path), run_name="__main__")
+        except SystemExit as exit_:
+            if exit_.code:
+                raise RuntimeError(f"{sample} {' '.join(run.argv)} exited with {exit_.code}") from None
+        finally:
+            present.reset()
             glut.reset()
     frames = sorted(p for p in pathlib.Path(workdir).glob("frame_*.png") if "_stencil" not in p.name)
+    if not frames:
+        raise RuntimeError(f"{sample} {run} presented no frame")
     last = frames[-1]
     colour = np.asarray(Image.open(last).convert("RGB"))
     stencil = np.asarray(Image.open(last.with_name(last.stem + "_stencil.png")).convert("RGB"))
+    if colour.shape[:2] != (size, size):
+        raise RuntimeError(f"{sample} {run}: last frame is {colour.shape[1]}x{colour.shape[0]}, "
+                           f"not the gallery's {size}x{size}")
     return colour, stencil
 
 
