@@ -3,13 +3,15 @@
 A batch is clip-space positions (n, 4) float64, per-vertex attributes (n, k) float64 whose
 first four columns are RGBA, and index arrays naming the primitives.
 """
+from concurrent.futures import ThreadPoolExecutor
+
 import numba
 import numpy as np
 
 from . import state as S
 from .fragment import to_unorm8
 from .points_lines import draw_points, draw_lines
-from .triangles import bounding_pixels, raster_banded, raster_serial, setup_triangles
+from .triangles import bounding_pixels, raster_rows, setup_triangles
 
 # Below this many covered pixels (estimated from bounding boxes) threads cost more than they save.
 PARALLEL_MIN_PIXELS = 1 << 16
@@ -57,13 +59,46 @@ def draw_triangles(fb, state, color, clip, attrs, tris, provoking):
     i = state.i
     uses = i[S.I_TEXTURE] or i[S.I_FOG] or i[S.I_ALPHA_TEST] or i[S.I_POLY_STIPPLE]
     tex = state.tex if uses else None
+    args = (tri_i, tri_f, count, k, i, state.f, color, fb.depth_stencil, tex, state.tex_levels,
+            _stipple_rows(i))
+    y0, y1 = int(i[S.I_RECT_Y0]), int(i[S.I_RECT_Y1])
     threads = numba.get_num_threads()
-    if threads > 1:
-        if bounding_pixels(tri_i, count, state.i[S.I_SUBPIXEL_BITS]) >= PARALLEL_MIN_PIXELS:
-            raster_banded(tri_i, tri_f, count, k, state.i, state.f, color, fb.depth_stencil,
-                          tex, state.tex_levels, threads * 4)
-            return
-    raster_serial(tri_i, tri_f, count, k, state.i, state.f, color, fb.depth_stencil, tex, state.tex_levels)
+    if threads > 1 and bounding_pixels(tri_i, count, i[S.I_SUBPIXEL_BITS]) >= PARALLEL_MIN_PIXELS:
+        # Bands of rows on threads (the kernel releases the GIL); each band walks every
+        # record in order and no two share a pixel. More bands than threads even out the
+        # work, as triangles rarely cover the rectangle evenly.
+        n = threads * 4
+        cuts = [y0 + (y1 - y0) * b // n for b in range(n + 1)]
+        list(_pool(threads).map(lambda b: raster_rows(*args, cuts[b], cuts[b + 1]), range(n)))
+        return
+    raster_rows(*args, y0, y1)
+
+
+_POOLS = {}
+
+
+def _pool(threads):
+    """Threads for the row bands: Python's, around a kernel compiled without the GIL, which
+    costs nothing to compile beside the serial kernel (Numba's parallel version of it was
+    a second compile of several seconds, on every first run)."""
+    pool = _POOLS.get(threads)
+    if pool is None:
+        pool = _POOLS[threads] = ThreadPoolExecutor(threads, thread_name_prefix="stencilemu-raster")
+    return pool
+
+
+# The alpha test alone sends fragments one at a time with every stipple bit set.
+_NO_STIPPLE = np.full(32, 0xFFFFFFFF, np.int64)
+
+
+def _stipple_rows(i):
+    """The polygon stipple's 32 rows when fragments go one at a time (the polygon stipple
+    or the alpha test is on: core/triangles.py raster_rows), else None."""
+    if i[S.I_POLY_STIPPLE]:
+        return np.array(i[S.I_POLY_STIPPLE_ROWS:S.I_POLY_STIPPLE_ROWS + 32], np.int64)
+    if i[S.I_ALPHA_TEST]:
+        return _NO_STIPPLE
+    return None
 
 
 def draw_lines_batch(fb, state, color, clip, attrs, segs, provoking, restarts=None):

@@ -16,7 +16,7 @@ bands of rows (each band sees every triangle in submission order, so per-pixel o
 kept).
 """
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 from . import codes as C
 from . import state as S
@@ -276,8 +276,8 @@ def _span_limits(A, K, t, AS, lo, hi):
     return lo, hi
 
 
-@njit(cache=True)
-def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, row0, row1):
+@njit(cache=True, nogil=True)
+def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, stipple, row0, row1):
     """Rasterize records [0, count) into rows [row0, row1) of the raster rectangle.
 
     Per span: depth and stencil for the whole span first (span.depth_stencil_span, which
@@ -290,9 +290,12 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
     buffers could otherwise alias the state vectors and force reloads per pixel.
 
     tex None says that the draw uses none of texturing, fog, the alpha test and the
-    polygon stipple. Numba then compiles a version without those paths (it prunes the
-    `tex is not None` branches by type), so a scene that never uses them never waits
-    for them to compile.
+    polygon stipple; stipple None, that it uses neither of the last two. Otherwise
+    stipple holds the polygon stipple's 32 rows (all ones for the alpha test alone: the
+    stipple is a rasterization step, no fragment where its bit is 0, so it comes before
+    every per-fragment test), and each fragment takes the one-at-a-time path. Numba
+    compiles a version per combination used, without the paths a None prunes, so a scene
+    never waits for paths it does not use to compile.
     """
     sub = ist[S.I_SUBPIXEL_BITS]
     one_i = np.int64(1) << sub
@@ -316,7 +319,6 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
     ds_on = stencil_on or depth_on
     dfunc = ist[S.I_DEPTH_FUNC] if depth_on else C.ALWAYS
     dwrite = depth_on and ist[S.I_DEPTH_WRITE] != 0
-    alpha_test = ist[S.I_ALPHA_TEST] != 0
     cmask = ist[S.I_COLOR_WRITE]
     blend = ist[S.I_BLEND] != 0
     srgb = ist[S.I_BLEND_SRC_RGB]
@@ -328,13 +330,6 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
     cb = fst[S.F_BLEND_COLOR + 2]
     ca = fst[S.F_BLEND_COLOR + 3]
     logic = ist[S.I_LOGIC_OP]
-    # Polygon stipple: a rasterization step (no fragment where the bit is 0), so it comes
-    # before every per-fragment test; with it on, each fragment takes the one-at-a-time path.
-    pstipple = ist[S.I_POLY_STIPPLE] != 0
-    srows = np.empty(32, np.int64)
-    for q in range(32):
-        srows[q] = ist[S.I_POLY_STIPPLE_ROWS + q] if pstipple else np.int64(0xFFFFFFFF)
-    one_by_one = alpha_test or pstipple
     front = face_params(ist, False)
     back = face_params(ist, True)
     alive = np.zeros(max(rx1 - rx0, 1), np.int64)
@@ -399,8 +394,8 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
                 continue
             zrow = pz0 + pzy * j
             wrow = pw0 + pwy * j
-            if tex is not None and one_by_one:
-                smask = srows[j & 31]
+            if tex is not None and stipple is not None:
+                smask = stipple[j & 31]
                 for i in range(lo, hi + 1):
                     if (smask >> (i & 31)) & 1 == 0:
                         continue
@@ -437,20 +432,3 @@ def raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ro
                                                        tex, tex_levels, tex_out, tex_tmp)
                 color_update(color, j, i, r, g, b, a_, cmask, blend,
                              srgb, drgb, sal, dal, cr, cg, cb, ca, logic)
-
-
-@njit(cache=True)
-def raster_serial(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels):
-    raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, ist[S.I_RECT_Y0], ist[S.I_RECT_Y1])
-
-
-@njit(cache=True, parallel=True)
-def raster_banded(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, nbands):
-    """Bands of rows in parallel; each band walks every record in order (no two threads share a pixel)."""
-    y0 = ist[S.I_RECT_Y0]
-    y1 = ist[S.I_RECT_Y1]
-    h = y1 - y0
-    for b in prange(nbands):
-        r0 = y0 + (h * b) // nbands
-        r1 = y0 + (h * (b + 1)) // nbands
-        raster_rows(tri_i, tri_f, count, k, ist, fst, color, ds, tex, tex_levels, r0, r1)
