@@ -178,6 +178,46 @@ ENTRIES = (
           (Comparison("count", "the lit scene; the depth complexity of all its surfaces (menus "
                       "2, 1); stencil counts",
                       Run(), Run(keys("menu:2 menu:1")), stencil=True),)),
+    Entry("reflectdino",
+          "planar reflection (GLUT 3.7's reflectdino, which starts unstenciled)",
+          "the floor REPLACEs it with 1, and the mirrored dinosaur draws only where it EQUALs 1",
+          (Comparison("reflection",
+                      "seen from below, stenciling on (menu 3); the program's start, stenciling "
+                      "off: the mirrored dinosaur hangs below the floor; stencil",
+                      Run(keys("mouse:left:down:64:64 motion:64:24 mouse:left:up:64:24 menu:3")),
+                      Run(keys("mouse:left:down:64:64 motion:64:24 mouse:left:up:64:24")),
+                      stencil=True),)),
+    Entry("dinodraw",
+          "depth complexity beside the lit scene (GLUT 3.7's dinodraw)",
+          "every fragment of the right half INCRements its pixel; the count's bits are then "
+          "copied into the colour planes (bit 0 blue, bit 1 red, bit 2 green)",
+          (Comparison("count", "the lit dinosaur and its overdraw count; stencil",
+                      Run(), stencil=True),)),
+    Entry("robustvol",
+          "robust shadow volumes (Everitt and Kilgard 2002): depth-fail counting, capped "
+          "volumes, an infinite far plane, two-sided stencil",
+          "back faces behind the scene INCR_WRAP it and front faces behind it DECR_WRAP it in "
+          "one two-sided pass: nonzero is in shadow, wherever the eye is",
+          (Comparison("inside",
+                      "eye inside the volume, depth-fail; the seed's depth-pass ('z'): the "
+                      "shadow inside out; stencil",
+                      Run(), Run(keys("z")), stencil=True),)),
+    Entry("multilight",
+          "shadow volumes per light, lit passes added (three lights, three boxes)",
+          "cleared and counted again for each light, so each additive pass lights only what "
+          "that light reaches",
+          (Comparison("lights",
+                      "overlapping coloured shadows; stencil not cleared between lights ('c'): "
+                      "light 1's shadows black out the others; stencil of the last light",
+                      Run(), Run(keys("c")), stencil=True),)),
+    Entry("hybrid",
+          "hybrid shadows: a projected planar shadow on the floor, shadow volumes on the rest",
+          "the top bit marks the visible floor, where the planar shadow blends once and "
+          "clears it; the low seven bits count the volumes elsewhere",
+          (Comparison("shadows",
+                      "floor shadow continuing as a volume shadow; planar shadow without "
+                      "stencil ('s'): blended twice where it overlaps; stencil",
+                      Run(), Run(keys("s")), stencil=True),)),
     Entry("d3d_reflect_shadow",
           "DX6: dinoshade's reflection and once-blended shadow",
           "as dinoshade: the floor marks where the reflection may be, the shadow replaces the "
