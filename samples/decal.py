@@ -8,12 +8,21 @@ where it is drawn, then the decal (a green "T" lying in the plane of one face) i
 with the depth test passing always, only where the stencil is 1: no z-fighting with the
 face under it, and nothing outside the base.
 
+decal.c puts the T 7.265 from the centre, but the face of GLUT's dodecahedron scaled by 5
+lies at 5 x 1.37638 = 6.882: the decal floats 0.38 in front of its face, so drawn without
+the stencil (depth-tested as any polygon) it looks the same. Two keys, not in decal.c,
+show what the technique is for:
+  - 'c' lays the decal exactly in its face's plane (coplanar, as a decal is meant to be);
+  - 's' draws the decal without the stencil, depth-tested with the base's GL_LESS: on a
+    coplanar decal the face wins wherever their depths tie or round its way (z-fighting).
+
 Differences from the C program, forced by Python:
   - Escape raises SystemExit (exit(0)); PyOpenGL passes keys as one-byte bytes.
 
 Run: python samples/decal.py (writes out/decal.png: the first frames show the decal's
 face turned away, culled); GLEMU_FRAMES=123 GLEMU_OUTPUT=out/decal.png shows frame 123,
-angle 122, the decal facing the eye (see docs/glut.md).
+angle 122, the decal facing the eye (see docs/glut.md); GLEMU_KEYS="c s" adds the
+coplanar decal without stencil.
 Uses only GL, GLU and GLUT names: with `from OpenGL.GL import *`, `from OpenGL.GLU
 import *`, `from OpenGL.GLUT import *` instead of `from glemu import *` it runs on PyOpenGL.
 """
@@ -22,9 +31,22 @@ import sys
 from glemu import *
 
 
+# Additions (see above): the decal without stencil, and in its face's plane.
+useStencil = 1
+coplanar = 0
+FACE_DISTANCE = 6.8819   # 5 x the inradius of GLUT's dodecahedron (circumradius sqrt(3))
+
+
 def key(key, x, y):
+    global useStencil, coplanar
     if key == b'\x1b':
         sys.exit(0)
+    elif key == b's':
+        useStencil = 1 - useStencil
+        glutPostRedisplay()
+    elif key == b'c':
+        coplanar = 1 - coplanar
+        glutPostRedisplay()
 
 
 def decal_poly():
@@ -65,15 +87,21 @@ def redraw():
     glDisable(GL_NORMALIZE)
     glPopMatrix()
 
-    glStencilFunc(GL_EQUAL, 1, 1)
-    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP)
-    glDepthFunc(GL_ALWAYS)
+    if useStencil:
+        glStencilFunc(GL_EQUAL, 1, 1)
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP)
+        glDepthFunc(GL_ALWAYS)
+    else:
+        glDisable(GL_STENCIL_TEST)
 
     glPushMatrix()
     glTranslatef(0., 0., -10.)
     glRotatef(float(angle), 0., 1., 0.)
     glRotatef(58.285, 0., 1., 0.)
-    glTranslatef(0., 0., -7.265)
+    if coplanar:
+        glTranslatef(0., 0., -FACE_DISTANCE)
+    else:
+        glTranslatef(0., 0., -7.265)
     glColor3f(0., 1., 0.)
     decal_poly()
     glPopMatrix()

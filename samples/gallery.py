@@ -164,8 +164,10 @@ ENTRIES = (
           "a coplanar decal",
           "the base writes 1 where it is drawn; the decal, depth test passing always, draws "
           "only there",
-          (Comparison("decal", "frame 123, the decal's face towards the eye; stencil",
-                      Run(frames=123), stencil=True),)),
+          (Comparison("decal", "frame 123, the decal laid in its face's plane ('c', an "
+                      "addition: decal.c's floats 0.38 in front); drawn without the stencil "
+                      "('s'), depth-tested: the face wins much of it; stencil",
+                      Run(keys("c"), frames=123), Run(keys("c s"), frames=123), stencil=True),)),
     Entry("csg",
           "constructive solid geometry of a cone and a sphere",
           "the other solid's front faces INCR it and its back faces DECR it in front of a "

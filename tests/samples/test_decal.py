@@ -11,17 +11,18 @@ SIZE = 96
 FACING = 122   # angle + 58.285 close to 180: the decal's face (and the decal) face the eye
 
 
-def draw(on_mesa=False, angle=FACING):
+def draw(on_mesa=False, angle=FACING, stencil=1, coplanar=0):
     def run(ns):
         ns["main"](["decal"])
         ns["angle"] = angle
+        ns["useStencil"], ns["coplanar"] = stencil, coplanar
         ns["redraw"]()
     return run_frame(SAMPLE, run, on_mesa, size=SIZE)
 
 
-def decal_outline(angle, margin):
+def decal_outline(angle, margin, distance=7.265):
     """Pixel centres inside the decal's two quads (the T), grown by margin pixels: the quads
-    lie in z = -7.265 turned by angle + 58.285 degrees about y; glOrtho(-10, 10, ...)."""
+    lie in z = -distance turned by angle + 58.285 degrees about y; glOrtho(-10, 10, ...)."""
     t = np.radians(angle + 58.285)
     c = -10 + (np.arange(SIZE) + 0.5) * 20 / SIZE
     ye, xe = np.meshgrid(c, c, indexing="ij")
@@ -29,7 +30,7 @@ def decal_outline(angle, margin):
     out = np.zeros((SIZE, SIZE), bool)
     for (x0, x1), (y0, y1) in (((-2, 2), (2, 3)), ((-.5, .5), (-3, 2))):
         # eye x = x cos t + (-7.265) sin t (x = +-a maps to an interval)
-        ex = sorted((x0 * np.cos(t) - 7.265 * np.sin(t), x1 * np.cos(t) - 7.265 * np.sin(t)))
+        ex = sorted((x0 * np.cos(t) - distance * np.sin(t), x1 * np.cos(t) - distance * np.sin(t)))
         out |= (xe >= ex[0] - m) & (xe <= ex[1] + m) & (ye >= y0 - m) & (ye <= y1 + m)
     return out
 
@@ -50,6 +51,22 @@ def test_decal_covers_its_outline_on_the_base_only(angle):
     # pixel well inside it is decal, none well outside it.
     assert decal[decal_outline(angle, -1)].all()
     assert not decal[~decal_outline(angle, 1)].any()
+
+
+@pytest.mark.parametrize("angle", [FACING, 100, 140])
+def test_coplanar_decal_needs_the_stencil(angle):
+    """The seed's point, with the decal in its face's plane ('c'): through the stencil it
+    covers exactly its outline; depth-tested instead ('s'), the face under it wins much of
+    it (z-fighting), in the same colour buffer the other tests read."""
+    distance = 6.8819
+    inner = decal_outline(angle, -1, distance)
+    good = green(draw(angle=angle, coplanar=1).color)
+    assert good[inner].all() and not good[~decal_outline(angle, 1, distance)].any()
+    bad = green(draw(angle=angle, coplanar=1, stencil=0).color)
+    lost = inner & ~bad
+    assert lost.sum() > 0.1 * inner.sum()
+    # decal.c's own decal floats 0.38 in front of the face: there the stencil changes nothing.
+    assert (green(draw(angle=angle, stencil=0).color) == green(draw(angle=angle).color)).all()
 
 
 def test_decal_on_a_face_turned_away_is_culled():
