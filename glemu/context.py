@@ -29,6 +29,9 @@ class Context:
         # Called after glFlush/glFinish: the window system's view of a finished picture
         # (glemu/glut captures single-buffered windows drawn outside their display callback).
         self.on_flush = None
+        # Called after each glAccum(GL_ACCUM or GL_LOAD): one accumulation pass done
+        # (glemu/glut moves its progress bar on long multipass frames).
+        self.on_accum = None
 
     @property
     def width(self):

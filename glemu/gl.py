@@ -345,6 +345,8 @@ def glAccum(st, op, value):
     for color in targets:
         accum.accumulate(fb, _ACCUM_OPS[op], value, rect, st.read_color_buffer(), color,
                          int(st.pipeline_state().i[S.I_COLOR_WRITE]))
+    if st.ctx.on_accum is not None and op in (E.GL_ACCUM, E.GL_LOAD):
+        st.ctx.on_accum()
 
 
 @gl_call(kind="read", immediate=True)

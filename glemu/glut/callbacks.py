@@ -1,7 +1,7 @@
 """Callback registration: per window callbacks as GLUT stores them, the idle callback,
 timers, menu status, key repeat and freeglut's glutSetOption / glutLeaveMainLoop."""
 from .enums import GLUT_FULLY_COVERED, GLUT_HIDDEN, GLUT_NOT_VISIBLE, GLUT_VISIBLE
-from .state import _current_window, _fatal, _state
+from .state import _current_window, _elapsed_ms, _fatal, _state
 
 
 class _Timer:
@@ -107,11 +107,11 @@ def glutIdleFunc(func):
 
 
 def glutTimerFunc(millis, func, value):
-    """Call func(value) once, `millis` virtual milliseconds from now."""
+    """Call func(value) once, `millis` milliseconds from now (on the loop's clock)."""
     if func is None:
         return
     _state.timer_seq += 1
-    _state.timers.append(_Timer(_state.clock_ms + int(millis), _state.timer_seq, func, int(value)))
+    _state.timers.append(_Timer(_elapsed_ms() + int(millis), _state.timer_seq, func, int(value)))
 
 
 def glutMenuStatusFunc(func):

@@ -20,6 +20,11 @@ def _capture(win):
     """Record the displayed picture of `win` as the next frame and write its PNG."""
     st = _state
     rgba = win.ctx.front_rgba()
+    shown = None
+    if st.window_system is not None:
+        shown = st.window_system.present(win, rgba)
+    if st.frame_clock is not None:
+        st.frame_clock.frame_shown(shown)
     path = frame_path(st.cfg.output, win.num, win.frames)
     if path is not None:
         write_png(path, rgba)

@@ -145,10 +145,20 @@ def _choose_menu(st, win, wanted):
         raise ValueError(f"scripted menu choice {wanted!r}: no such entry in a menu attached "
                          f"to window {win.num}")
     chosen_menu, value = hit
-    x, y = st.pointer
-    for status in (GLUT_MENU_IN_USE, GLUT_MENU_NOT_IN_USE):
-        if st.menu_status is not None:
-            func, with_position = st.menu_status
-            _call(win, func, *((status, x, y) if with_position else (status,)))
-    st.current_menu = chosen_menu
-    _call(win, chosen_menu.func, value)
+    _menu_status(st, win, GLUT_MENU_IN_USE)
+    _menu_status(st, win, GLUT_MENU_NOT_IN_USE)
+    _menu_chosen(win, chosen_menu, value)
+
+
+def _menu_status(st, win, status):
+    if st.menu_status is not None:
+        func, with_position = st.menu_status
+        x, y = st.pointer
+        _call(win, func, *((status, x, y) if with_position else (status,)))
+
+
+def _menu_chosen(win, menu, value):
+    """The menu's callback with the entry's value; GLUT makes the menu holding the entry
+    and the window it popped up on current for it."""
+    _state.current_menu = menu
+    _call(win, menu.func, value)

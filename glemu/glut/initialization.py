@@ -1,5 +1,6 @@
 """glutInit (with GLUT's command line options) and the glutInit* settings of new windows."""
 import re
+import time
 
 from .settings import _screen_size
 from .state import _fatal, _state, _text, _warning
@@ -28,6 +29,7 @@ def glutInit(*args):
     name = argv[0].decode(errors="replace")
     _state.program_name = name.rsplit("/", 1)[-1]
     _state.clock_ms = 0  # GLUT_ELAPSED_TIME counts from glutInit
+    _state.start_time = time.perf_counter()
     kept, i, geometry = [argv[0]], 1, None
     while i < len(argv):
         opt = argv[i]

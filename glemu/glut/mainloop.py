@@ -1,5 +1,6 @@
-"""glutMainLoop headless: passes of window work, window-system events, one scripted event,
-timers and idle on a virtual clock; the record of the last run; reset for tests."""
+"""glutMainLoop: headless, passes of window work, window-system events, one scripted event,
+timers and idle on a virtual clock (in a real window: window_loop); the record of the last
+run and its frame-time summary; reset for tests."""
 import os
 import sys
 from dataclasses import dataclass, field
@@ -8,10 +9,13 @@ from core.planes import parse_planes
 from core.steps import StepRecorder
 
 from .. import context as _context
+from . import settings as _settings
 from .capture import _report
 from .events import _deliver, _parse_event
+from .frame_stats import FrameClock
 from .settings import _overrides, _setting
 from .state import _StopLoop, _call, _fatal_usage, _state
+from .window_loop import run_window_loop
 from .window_system import _process_system_events, _process_window_work
 
 _last_run = None
@@ -34,9 +38,17 @@ def reset():
     global _last_run
     if _state.current is not None:
         _context.make_current(None)
+    _close_window_system()
     _state.__init__()  # in place: every module of the package holds this one object
     _overrides.clear()
     _last_run = None
+
+
+def _close_window_system():
+    if _state.window_system is not None:
+        _state.window_system.close()
+        _state.window_system = None
+        _settings._real_screen = None
 
 
 def last_run():
@@ -66,15 +78,17 @@ def _resolve_config():
     for k in keys:
         events += _parse_event(k)
     frames = _setting("frames", "GLEMU_FRAMES", int, None)
+    windowed = _state.window_system is not None
     if frames is None:
-        frames = 1 + len(events)
-    default_output = os.path.join(
+        # A window runs until the program ends it, unless a frame count is asked for.
+        frames = sys.maxsize if windowed else 1 + len(events)
+    default_output = None if windowed else os.path.join(
         "out", _default_stem() + (".png" if frames == 1 else "_%03d.png"))
     if "output" in _overrides:
         output = _overrides["output"]
     else:
         output = os.environ.get("GLEMU_OUTPUT", default_output)
-        if output.strip().lower() in ("", "none"):
+        if output is not None and output.strip().lower() in ("", "none"):
             output = None
     quiet = _setting("quiet", "GLEMU_QUIET", lambda s: s not in ("0", "no", "false"), False)
     planes = parse_planes(_setting("planes", "GLEMU_PLANES", str, None))
@@ -101,6 +115,9 @@ def glutMainLoop():
     st.stop_reason = None
     st.event_mark = 0
     st.in_main_loop = True
+    system = st.window_system
+    st.frame_clock = FrameClock(None if st.cfg.frames == sys.maxsize else st.cfg.frames,
+                                progress=system is None and not st.cfg.quiet)
     if st.cfg.steps > 0 and st.cfg.output is not None:
         # One recorder for the wanted frame, shared by every window's context.
         shown = [win for win in st.windows if win is not None]
@@ -108,7 +125,10 @@ def glutMainLoop():
         for win in shown:
             win.ctx.state.steps = recorder
     try:
-        _run_loop(st)
+        if system is not None:
+            run_window_loop(st, system, _ready_for_event, _handle_timeouts)
+        else:
+            _run_loop(st)
     except _StopLoop as stop:
         st.run.reason = stop.reason
     except SystemExit as exc:  # ESC -> exit(0) in classic samples: frames are kept
@@ -119,7 +139,15 @@ def glutMainLoop():
         st.modifiers = None
         st.run.time_ms = st.clock_ms
         _last_run = st.run
+        clock, st.frame_clock = st.frame_clock, None
+        clock.close()
         _report(st.run, st.cfg)
+        if not st.cfg.quiet:
+            sys.stderr.write(clock.summary("glemu.glut") + "\n")
+    if system is not None and st.run.reason == "exit":
+        # In a window, exit() ends the program as in C: the windows close first.
+        _close_window_system()
+        raise SystemExit(st.run.exit_code)
 
 
 def _run_loop(st):

@@ -1,7 +1,8 @@
 """State retrieval: glutGet, glutDeviceGet, glutLayerGet, modifiers, GL extensions."""
 from .enums import *  # noqa: F403,F405  (the glutGet tables name most of glut.h)
 from .settings import _screen_size
-from .state import _current_menu, _current_window, _fatal, _state, _text, _warning
+from .state import (_current_menu, _current_window, _elapsed_ms, _fatal, _state, _text,
+                    _warning)
 from .visuals import _determine_visual
 
 
@@ -20,7 +21,7 @@ def glutGet(param):
         GLUT_SCREEN_HEIGHT_MM: lambda: round(_screen_size()[1] * 25.4 / 96),
         GLUT_MENU_NUM_ITEMS: lambda: len(_current_menu("glutGet(GLUT_MENU_NUM_ITEMS)").items),
         GLUT_DISPLAY_MODE_POSSIBLE: lambda: int(_determine_visual()[0] is not None),
-        GLUT_ELAPSED_TIME: lambda: st.clock_ms,
+        GLUT_ELAPSED_TIME: _elapsed_ms,
     }
     if param in simple:
         return simple[param]()

@@ -1,6 +1,7 @@
 """The state all GLUT calls share (current window and menu, callbacks, the virtual clock),
 GLUT's warning and fatal error messages, and calling the program back."""
 import sys
+import time
 
 from .. import context as _context
 from .enums import (GLUT_ACTION_EXIT, GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_DEPTH, GLUT_RGB,
@@ -41,6 +42,11 @@ class _State:
         self.pointer = None
         self.buttons_down = set()
         self.event_mark = 0
+        self.start_time = time.perf_counter()  # glutInit's moment, for the real clock
+        self.real_clock = False     # GLUT_ELAPSED_TIME and timers on wall time (a window)
+        self.window_system = None   # the open real window system (tk_window), or None
+        self.window_mode_chosen = False
+        self.frame_clock = None     # frame_stats.FrameClock of the running main loop
 
 
 _state = _State()
@@ -101,10 +107,19 @@ class _StopLoop(Exception):
         self.reason = reason
 
 
+def _elapsed_ms():
+    """GLUT_ELAPSED_TIME: the virtual clock, or wall time since glutInit on the real one."""
+    if _state.real_clock:
+        return int((time.perf_counter() - _state.start_time) * 1000)
+    return _state.clock_ms
+
+
 def _call(win, func, *args):
     """Run one callback with `win` current; stop the loop afterwards if asked to."""
     if win is not None:
         _set_window(win)
+    if _state.frame_clock is not None:
+        _state.frame_clock.callback_started()
     func(*args)
     _stop_if_asked()
 

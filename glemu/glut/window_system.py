@@ -23,7 +23,9 @@ def _process_window_work(st):
 def _configure(st, win):
     d, win.desired = win.desired, {}
     win.x, win.y = d.get("x", win.x), d.get("y", win.y)
-    if "width" in d:
+    if st.window_system is not None:
+        st.window_system.configure(win, d)  # its Configure event brings the reshape
+    elif "width" in d:
         _configure_notify(st, win, d["width"], d["height"])
 
 
@@ -33,6 +35,10 @@ def _configure_notify(st, win, width, height):
 
 
 def _map(st, win):
+    # A real window is mapped too, but its first status and expose are the ones simulated
+    # here, in the same pass as headless, so a window run draws the same frames.
+    if st.window_system is not None:
+        st.window_system.map(win, win.desired_map)
     if win.desired_map == "normal":
         if not win.shown:
             win.shown = True
@@ -96,6 +102,8 @@ def _display(st, win, work):
         _fatal(f"redisplay needed for window {win.num}, but no display callback.")
     _set_window(win)
     st.in_display, st.damaged = win, "repair" in work
+    if st.frame_clock is not None:
+        st.frame_clock.callback_started()
     try:
         display()
     finally:

@@ -2,6 +2,7 @@
 from .. import context as _context
 from .capture import _capture
 from .enums import GLUT_CURSOR_INHERIT, GLUT_FULLY_COVERED, GLUT_HIDDEN
+from . import settings as _settings
 from .settings import _screen_size
 from .state import (_current_window, _fatal, _free_slot, _set_window, _state, _text,
                     _warning)
@@ -54,9 +55,40 @@ def glutCreateWindow(title):
     win = _Window(slot + 1, _text(title), x, y, width, height, visual, treat_as_single, ctx)
     _state.windows[slot] = win
     ctx.on_flush = lambda: _flushed(win)
+    ctx.on_accum = _accumulated
+    system = _window_system()
+    if system is not None:
+        system.create(win)
     _put_work(win, "map")
     _set_window(win)
     return win.num
+
+
+def _window_system():
+    """The real window system, opened with the first window when the mode asks for one
+    (settings.set_window_mode); None when running headless."""
+    st = _state
+    if st.window_system is not None or st.window_mode_chosen:
+        return st.window_system
+    st.window_mode_chosen = True
+    mode = _settings._window_mode()
+    if mode == "headless":
+        return None
+    from .tk_window import open_window_system
+    system, why = open_window_system()
+    if system is None:
+        if mode == "window":
+            _fatal(f"could not open display: {why}")
+        return None
+    st.window_system = system
+    st.real_clock = _settings._setting("clock", "GLEMU_CLOCK", str, "real") != "virtual"
+    _settings._real_screen = system.screen_size
+    return system
+
+
+def _accumulated():
+    if _state.frame_clock is not None:
+        _state.frame_clock.accumulated()
 
 
 def glutDestroyWindow(win):
@@ -64,6 +96,8 @@ def glutDestroyWindow(win):
     if window is None:
         _warning("glutDestroyWindow attempted on bogus window.")
         return
+    if _state.window_system is not None:
+        _state.window_system.destroy(window)
     window.alive = False
     _state.windows[window.num - 1] = None
     if window in _state.work_list:
@@ -96,11 +130,17 @@ def glutGetWindow():
 
 
 def glutSetWindowTitle(title):
-    _current_window("glutSetWindowTitle").title = _text(title)
+    win = _current_window("glutSetWindowTitle")
+    win.title = _text(title)
+    if _state.window_system is not None:
+        _state.window_system.set_title(win)
 
 
 def glutSetIconTitle(title):
-    _current_window("glutSetIconTitle").icon_title = _text(title)
+    win = _current_window("glutSetIconTitle")
+    win.icon_title = _text(title)
+    if _state.window_system is not None:
+        _state.window_system.set_title(win)
 
 
 def glutPositionWindow(x, y):
@@ -120,7 +160,7 @@ def glutReshapeWindow(width, height):
 def glutFullScreen():
     win = _current_window("glutFullScreen")
     w, h = _screen_size()
-    win.desired.update(x=0, y=0, width=w, height=h)
+    win.desired.update(x=0, y=0, width=w, height=h, fullscreen=True)
     _put_work(win, "configure")
 
 
@@ -151,12 +191,17 @@ def glutPushWindow():
 
 
 def glutSetCursor(cursor):
-    _current_window("glutSetCursor").cursor = int(cursor)
+    win = _current_window("glutSetCursor")
+    win.cursor = int(cursor)
+    if _state.window_system is not None:
+        _state.window_system.set_cursor(win)
 
 
 def glutWarpPointer(x, y):
-    _current_window("glutWarpPointer")
+    win = _current_window("glutWarpPointer")
     _state.pointer = (int(x), int(y))
+    if _state.window_system is not None:
+        _state.window_system.warp_pointer(win, int(x), int(y))
 
 
 def _put_work(win, what):
