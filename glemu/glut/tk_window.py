@@ -77,7 +77,7 @@ class TkWindowSystem:
         root.withdraw()             # every GLUT window is a toplevel of its own
         self.events = []
         self.views = {}
-        self._wake = None
+        self._pressed = {}          # keycode -> the key bytes its press reported
 
     # -- the display -------------------------------------------------------------------
     def screen_size(self):
@@ -157,8 +157,15 @@ class TkWindowSystem:
         if e.keysym in _SPECIAL_KEYSYMS:
             self.events.append(("special", win, _SPECIAL_KEYSYMS[e.keysym], state, mods,
                                 e.x, e.y))
-        elif len(e.char) == 1 and ord(e.char) < 256:  # GLUT keys are Latin-1 bytes
-            self.events.append(("key", win, e.char.encode("latin-1"), state, mods, e.x, e.y))
+            return
+        # Tk gives no character with a release: it is the one its press gave.
+        if state == GLUT_DOWN:
+            key = e.char.encode("latin-1") if len(e.char) == 1 and ord(e.char) < 256 else None
+            self._pressed[e.keycode] = key  # GLUT keys are Latin-1 bytes
+        else:
+            key = self._pressed.pop(e.keycode, None)
+        if key is not None:
+            self.events.append(("key", win, key, state, mods, e.x, e.y))
 
     def destroy(self, win):
         self._drop(win.num)
