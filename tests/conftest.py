@@ -2,6 +2,9 @@ import os
 
 # PyOpenGL binds its platform library once per process, at first import.
 os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")
+# GLUT programs run headless in tests even on a desktop with a display (the real-window
+# tests in tests/glut start their own Xvfb and ask for a window explicitly).
+os.environ["GLEMU_HEADLESS"] = "1"
 
 import pytest
 

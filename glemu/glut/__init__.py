@@ -73,7 +73,7 @@ from .mainloop import *  # noqa: F401,F403
 from .mainloop import HeadlessRun, last_run, reset  # noqa: F401
 from .menus import *  # noqa: F401,F403
 from .queries import *  # noqa: F401,F403
-from .settings import configure_headless  # noqa: F401
+from .settings import configure_headless, set_window_mode  # noqa: F401
 from .shapes import *  # noqa: F401,F403
 from .state import GLUTError, _state  # noqa: F401
 from .visuals import (ACCUM_BITS, COLOR_BITS, EQ, GT, GTE, LT, LTE, MIN, NEQ,  # noqa: F401

@@ -12,7 +12,7 @@ class FrameClock:
     def __init__(self, total_frames=None, progress=False):
         self.frame_ms = []
         self.show_ms = []
-        self.accum_passes = 0
+        self.accum_passes = 0       # in the frame being drawn
         self._started = time.perf_counter()
         self._bar = _progress_bar(total_frames) if progress else None
 
@@ -25,14 +25,18 @@ class FrameClock:
         if show_seconds is not None:
             self.show_ms.append(show_seconds * 1000.0)
         self._started = now
+        self.accum_passes = 0
         if self._bar is not None:
+            self._bar.set_postfix_str("", refresh=False)
             self._bar.update(1)
 
     def accumulated(self):
         """A glAccum pass: long accumulation frames move the bar's pass count."""
         self.accum_passes += 1
         if self._bar is not None:
-            self._bar.set_postfix_str(f"{self.accum_passes} accumulation passes", refresh=False)
+            n = self.accum_passes
+            self._bar.set_postfix_str(f"{n} accumulation pass{'es' if n != 1 else ''}",
+                                      refresh=False)
             self._bar.update(0)
 
     def summary(self, prefix):
