@@ -3,6 +3,8 @@ progress bar of a long headless run (tqdm, only when stderr is a terminal)."""
 import sys
 import time
 
+_BAR_DELAY = 1.0   # seconds: a run shorter than this never shows a bar
+
 
 class FrameClock:
     """Times each frame from the start of the callback that drew it (the display callback,
@@ -15,6 +17,7 @@ class FrameClock:
         self.accum_passes = 0       # in the frame being drawn
         self._started = time.perf_counter()
         self._bar = _progress_bar(total_frames) if progress else None
+        self._bar_start = self._bar_drawn = time.perf_counter()
 
     def callback_started(self):
         self._started = time.perf_counter()
@@ -37,7 +40,12 @@ class FrameClock:
             n = self.accum_passes
             self._bar.set_postfix_str(f"{n} accumulation pass{'es' if n != 1 else ''}",
                                       refresh=False)
-            self._bar.update(0)
+            # tqdm redraws only on progress; passes are not frames, so redraw here, at
+            # most 5 times a second and not before the bar's own delay.
+            now = time.perf_counter()
+            if now - self._bar_start >= _BAR_DELAY and now - self._bar_drawn >= 0.2:
+                self._bar.refresh()
+                self._bar_drawn = now
 
     def summary(self, prefix):
         """One line: frames, mean/min/max milliseconds per frame (and per show, windowed)."""
@@ -66,7 +74,7 @@ def _progress_bar(total_frames):
         from tqdm import tqdm
     except ImportError:  # a declared dependency; a broken install loses only the bar
         return None
-    return tqdm(total=total_frames, unit="frame", file=sys.stderr, delay=1.0, leave=False,
+    return tqdm(total=total_frames, unit="frame", file=sys.stderr, delay=_BAR_DELAY, leave=False,
                 desc="glemu.glut", dynamic_ncols=True)
 
 

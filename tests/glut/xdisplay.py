@@ -17,7 +17,12 @@ TOOLS = ("Xvfb", "xdotool", "xwd")
 
 
 def missing_tools():
-    return [t for t in TOOLS if shutil.which(t) is None]
+    missing = [t for t in TOOLS if shutil.which(t) is None]
+    try:
+        import tkinter  # noqa: F401
+    except ImportError:
+        missing.append("tkinter (Debian: python3-tk)")
+    return missing
 
 
 requires_x = pytest.mark.skipif(
