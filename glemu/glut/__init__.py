@@ -46,6 +46,12 @@ Headless main loop
     their contexts stay alive after it returns, so buffers can be inspected;
     `glemu.glut.last_run()` describes the run.
 
+A real window
+    Where there is a display (or GLEMU_WINDOW=1 / set_window_mode("window")), windows are Tk
+    toplevels and glutMainLoop runs the same passes on real input and the real clock until
+    the program exits (tk_window, window_loop; GLEMU_HEADLESS=1 / set_window_mode
+    ("headless") forces headless). See docs/glut.md, "A real window".
+
 Configuration (API arguments win over environment variables)
     configure_headless(frames=, keys=, output=, tick_ms=, max_ticks=, screen=, quiet=)
     GLEMU_FRAMES      frames to capture before returning (default 1 + number of events)
