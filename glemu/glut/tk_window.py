@@ -78,6 +78,7 @@ class TkWindowSystem:
         self.events = []
         self.views = {}
         self._pressed = {}          # keycode -> the key bytes its press reported
+        self._last_release = None   # (event, keycode, X time) of the last key release
 
     # -- the display -------------------------------------------------------------------
     def screen_size(self):
@@ -155,17 +156,29 @@ class TkWindowSystem:
     def _key(self, win, e, state):
         mods = glut_modifiers(e.state)
         if e.keysym in _SPECIAL_KEYSYMS:
-            self.events.append(("special", win, _SPECIAL_KEYSYMS[e.keysym], state, mods,
-                                e.x, e.y))
-            return
-        # Tk gives no character with a release: it is the one its press gave.
-        if state == GLUT_DOWN:
-            key = e.char.encode("latin-1") if len(e.char) == 1 and ord(e.char) < 256 else None
-            self._pressed[e.keycode] = key  # GLUT keys are Latin-1 bytes
+            kind, key = "special", _SPECIAL_KEYSYMS[e.keysym]
         else:
-            key = self._pressed.pop(e.keycode, None)
-        if key is not None:
-            self.events.append(("key", win, key, state, mods, e.x, e.y))
+            kind = "key"
+            # Tk gives no character with a release: it is the one its press gave.
+            if state == GLUT_DOWN:
+                key = e.char.encode("latin-1") if len(e.char) == 1 and ord(e.char) < 256 else None
+                self._pressed[e.keycode] = key  # GLUT keys are Latin-1 bytes
+            else:
+                key = self._pressed.get(e.keycode)
+            if key is None:
+                return
+        # X's auto-repeat: a release and a press of the same key at the same time (as
+        # GLUT 3.7 tells them apart); both are marked, for glutIgnoreKeyRepeat.
+        repeat = False
+        if state == GLUT_DOWN:
+            last = self._last_release
+            if (last is not None and self.events and last[0] is self.events[-1]
+                    and last[1:] == (e.keycode, e.time)):
+                self.events[-1] = self.events[-1][:-1] + (True,)
+                repeat = True
+        event = (kind, win, key, state, mods, e.x, e.y, repeat)
+        self._last_release = (event, e.keycode, e.time) if state == GLUT_UP else None
+        self.events.append(event)
 
     def destroy(self, win):
         self._drop(win.num)

@@ -3,8 +3,8 @@ events, timers, idle), with the window system's own events (keys, mouse, resizes
 menus) delivered in the events step, the real clock, and a wait for the next event or timer
 instead of returning when there is nothing to do."""
 from .enums import (GLUT_ACTION_CONTINUE_EXECUTION, GLUT_ACTION_GLUTMAINLOOP_RETURNS,
-                    GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_DOWN, GLUT_MENU_IN_USE,
-                    GLUT_MENU_NOT_IN_USE, GLUT_UP)
+                    GLUT_ACTION_ON_WINDOW_CLOSE, GLUT_DOWN, GLUT_KEY_REPEAT_OFF,
+                    GLUT_MENU_IN_USE, GLUT_MENU_NOT_IN_USE, GLUT_UP)
 from .events import _deliver, _input, _menu_chosen, _menu_status
 from .menus import _menu_by_id
 from .state import _StopLoop, _call, _elapsed_ms
@@ -65,14 +65,14 @@ def _process_window_events(st, system):
             _process_system_events(st)
         elif kind == "moved":
             win.x, win.y = event[2], event[3]
-        elif kind == "key":
-            _, _, key, state, mods, x, y = event
+        elif kind in ("key", "special"):
+            _, _, key, state, mods, x, y, repeat = event
             st.pointer = (x, y)
-            _input(win, "keyboard" if state == GLUT_DOWN else "keyboard_up", mods, key, x, y)
-        elif kind == "special":
-            _, _, key, state, mods, x, y = event
-            st.pointer = (x, y)
-            _input(win, "special" if state == GLUT_DOWN else "special_up", mods, key, x, y)
+            if repeat and _ignore_repeat(st, win):
+                continue
+            name = ("keyboard" if kind == "key" else "special") + (
+                "" if state == GLUT_DOWN else "_up")
+            _input(win, name, mods, key, x, y)
         elif kind == "mouse":
             _mouse(st, system, win, *event[2:])
         elif kind == "motion":
@@ -89,6 +89,13 @@ def _process_window_events(st, system):
             _menu_done(st, win)
         elif kind == "close":
             _close(st, win)
+
+
+def _ignore_repeat(st, win):
+    """glutIgnoreKeyRepeat for the window, or glutSetKeyRepeat(GLUT_KEY_REPEAT_OFF) (GLUT
+    turns X's auto-repeat off; here its repeats are dropped, which the program cannot tell
+    apart)."""
+    return bool(win.ignore_key_repeat) or st.options.get("key_repeat") == GLUT_KEY_REPEAT_OFF
 
 
 def _mouse(st, system, win, button, state, x, y, mods, x_root, y_root):

@@ -77,6 +77,18 @@ def test_keys_with_modifiers_and_key_up(probe):
     probe.expect("key 08 300 230 mods 0")
 
 
+def test_held_keys_repeat_unless_glutIgnoreKeyRepeat(probe):
+    # Xvfb repeats a held key after 660 ms, 25 times a second.
+    probe.do("keydown", "z", "sleep", 1.2, "keyup", "z", "key", "m")
+    between = probe.expect("key 6d 300 230 mods 0")
+    presses = [line for line in between if line.startswith("key 7a")]
+    assert len(presses) >= 5 and between.count("keyup 7a 300 230") == len(presses), between
+    probe.do("key", "k", "keydown", "z", "sleep", 1.2, "keyup", "z", "key", "m")
+    probe.expect("key 6b 300 230 mods 0")
+    between = probe.expect("key 6d 300 230 mods 0")
+    assert [line.split()[0] for line in between if "7a" in line] == ["key", "keyup"], between
+
+
 def test_special_keys(probe):
     keys = {"Left": 100, "Up": 101, "Right": 102, "Down": 103, "Prior": 104, "Next": 105,
             "Home": 106, "End": 107, "Insert": 108, "F1": 1, "F12": 12}

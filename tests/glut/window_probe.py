@@ -5,7 +5,7 @@ by PROBE_LOG, one line each, and fills its window with the colour its menu chose
 Keys that do something besides being logged: r posts five redisplays in one callback, t
 retitles the window, f asks for full screen, w reshapes to 200x150, c changes the menu's
 first entry to "Yellow", x removes its second entry, d detaches the menu from the right
-button, Escape exits with status 0.
+button, k toggles glutIgnoreKeyRepeat, Escape exits with status 0.
 """
 import os
 import sys
@@ -63,6 +63,8 @@ def keyboard(key, x, y):
     elif key == b"x":
         glutSetMenu(main_menu)
         glutRemoveMenuItem(2)
+    elif key == b"k":
+        glutIgnoreKeyRepeat(1 - glutDeviceGet(GLUT_DEVICE_IGNORE_KEY_REPEAT))
     elif key == b"d":
         glutSetMenu(main_menu)
         glutDetachMenu(GLUT_RIGHT_BUTTON)
