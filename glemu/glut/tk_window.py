@@ -38,7 +38,7 @@ _CURSORS = {0: "right_ptr", 1: "left_ptr", 2: "hand1", 3: "pirate", 4: "question
             10: "sb_v_double_arrow", 11: "sb_h_double_arrow", 12: "top_side",
             13: "bottom_side", 14: "left_side", 15: "right_side", 16: "top_left_corner",
             17: "top_right_corner", 18: "bottom_right_corner", 19: "bottom_left_corner",
-            100: "", 102: "crosshair"}
+            100: "", 101: "none", 102: "crosshair"}
 
 
 def open_window_system():
@@ -198,8 +198,13 @@ class TkWindowSystem:
 
     def set_cursor(self, win):
         view = self.views.get(win.num)
-        if view is not None and win.cursor != 101:  # GLUT_CURSOR_NONE: keep what there is
+        if view is not None:
             view.canvas.configure(cursor=_CURSORS.get(win.cursor, ""))
+
+    def restack(self, win, on_top):
+        view = self.views.get(win.num)
+        if view is not None:
+            (view.top.lift if on_top else view.top.lower)()
 
     def warp_pointer(self, win, x, y):
         view = self.views.get(win.num)

@@ -183,11 +183,15 @@ def glutIconifyWindow():
 
 
 def glutPopWindow():
-    _current_window("glutPopWindow")
+    win = _current_window("glutPopWindow")
+    if _state.window_system is not None:
+        _state.window_system.restack(win, on_top=True)
 
 
 def glutPushWindow():
-    _current_window("glutPushWindow")
+    win = _current_window("glutPushWindow")
+    if _state.window_system is not None:
+        _state.window_system.restack(win, on_top=False)
 
 
 def glutSetCursor(cursor):

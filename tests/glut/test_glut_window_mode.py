@@ -188,3 +188,25 @@ def test_exit_in_a_window_closes_it_and_ends_the_program(no_mode_env, monkeypatc
         glutMainLoop()
     assert exc.value.code == 3 and glut._state.window_system is None
     assert glut.last_run().reason == "exit"
+
+
+def test_window_calls_reach_the_tk_window(no_mode_env, monkeypatch, xserver):
+    monkeypatch.setenv("DISPLAY", xserver.display)
+    glut.set_window_mode("window")
+    start_program()
+    view = glut._state.window_system.views[1]
+    glut.glutSetWindowTitle(b"renamed")
+    glut.glutSetIconTitle("icon")
+    glut.glutSetCursor(glut.GLUT_CURSOR_CROSSHAIR)
+    assert (view.top.title(), view.top.iconname(), str(view.canvas.cget("cursor"))) == (
+        "renamed", "icon", "crosshair")
+    glut.glutSetCursor(glut.GLUT_CURSOR_NONE)
+    assert str(view.canvas.cget("cursor")) == "none"
+    glut.glutPositionWindow(40, 30)
+    glut.glutPopWindow()
+    glut.glutPushWindow()
+    glut.configure_headless(frames=1)
+    glutMainLoop()
+    glut._state.window_system.pump()
+    assert (view.top.winfo_rootx(), view.top.winfo_rooty()) == (40, 30)
+    assert glut.glutGet(glut.GLUT_SCREEN_WIDTH) == 1024         # the real screen's
