@@ -46,6 +46,7 @@ class _State:
         self.real_clock = False     # GLUT_ELAPSED_TIME and timers on wall time (a window)
         self.window_system = None   # the open real window system (tk_window), or None
         self.window_mode_chosen = False
+        self.menu_in_use = None     # the window whose real pop-up menu is up
         self.frame_clock = None     # frame_stats.FrameClock of the running main loop
 
 

@@ -97,13 +97,12 @@ class TkWindowSystem:
         self.root.update()
 
     def wait(self, timeout_ms=None):
-        """Sleep until a Tk event arrives, or at most timeout_ms."""
-        wake = None
-        if timeout_ms is not None:
-            wake = self.root.after(max(1, int(timeout_ms)), lambda: None)
+        """Sleep until a Tk event arrives, or at most timeout_ms. Never more than 100 ms:
+        Python handles signals (Ctrl-C on the terminal) only between Tcl calls."""
+        limit = 100 if timeout_ms is None else min(100, timeout_ms)
+        wake = self.root.after(max(1, int(limit)), lambda: None)
         self.root.tk.dooneevent(0)
-        if wake is not None:
-            self.root.after_cancel(wake)
+        self.root.after_cancel(wake)
 
     # -- windows -------------------------------------------------------------------------
     def create(self, win):

@@ -130,6 +130,12 @@ def test_leaving_and_entering_the_window(probe):
 
 
 def test_menu_with_submenu_calls_back_with_menu_and_window_current(probe):
+    # A menu dismissed with Escape (the menu has the keyboard: the program does not exit).
+    probe.do("mousemove", "--window", probe.window, 100, 100, "click", 3)
+    probe.expect("menustatus 1")
+    probe.do("sleep", 0.3, "key", "Escape")
+    assert not any(line.startswith("menu ") for line in probe.expect("menustatus 0"))
+    assert probe.proc.poll() is None
     probe.do("mousemove", "--window", probe.window, 100, 100, "click", 3)
     probe.expect("menustatus 1")                   # GLUT_MENU_IN_USE
     # Into "More" (the third entry; Right opens it on its first entry), then its second
