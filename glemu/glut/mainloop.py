@@ -105,7 +105,8 @@ def _default_stem():
 
 
 def glutMainLoop():
-    """Run the headless main loop (see the glemu.glut docstring); returns when it is done."""
+    """Run the main loop: headless (see the glemu.glut docstring), returning when it is
+    done, or in real windows (window_loop), until the program exits or they close."""
     global _last_run
     st = _state
     if not any(st.windows):
