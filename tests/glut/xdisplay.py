@@ -5,6 +5,7 @@ import pathlib
 import shutil
 import subprocess
 import sys
+import tempfile
 import time
 
 import numpy as np
@@ -82,17 +83,24 @@ class WindowedProgram:
 
     def __init__(self, server, script, title, args=(), cwd=None, **env):
         self.server = server
+        # Output to a file, not a pipe nobody reads while the program runs (a full pipe
+        # would stop it).
+        self.stderr = tempfile.TemporaryFile("w+")
         self.proc = subprocess.Popen([sys.executable, str(script), *map(str, args)],
-                                     cwd=cwd, env=server.env(**env), stdout=subprocess.PIPE,
-                                     stderr=subprocess.PIPE, text=True)
+                                     cwd=cwd, env=server.env(**env), stdout=subprocess.DEVNULL,
+                                     stderr=self.stderr, text=True)
         self.window = self._find_window(title)
+
+    def errors(self):
+        self.stderr.seek(0)
+        return self.stderr.read()
 
     def _find_window(self, title, timeout=120):
         deadline = time.monotonic() + timeout  # the first run of a tree compiles kernels
         while time.monotonic() < deadline:
             if self.proc.poll() is not None:
                 raise AssertionError(f"program ended before its window appeared:\n"
-                                     f"{self.proc.stderr.read()}")
+                                     f"{self.errors()}")
             run = subprocess.run(["xdotool", "search", "--onlyvisible", "--name", f"^{title}$"],
                                  env=self.server.env(), capture_output=True, text=True)
             if run.returncode == 0 and run.stdout.split():
@@ -116,16 +124,6 @@ class WindowedProgram:
             if time.monotonic() > deadline or self.proc.poll() is not None:
                 return shot
             time.sleep(0.2)
-
-    def size(self):
-        shot = self.screenshot()
-        return shot.shape[1], shot.shape[0]
-
-    def click(self, x, y, button=1):
-        self.server.xdotool("mousemove", "--window", self.window, x, y, "click", button)
-
-    def key(self, *keys):
-        self.server.xdotool("key", "--delay", 30, *keys)
 
     def wait(self, timeout=15):
         """Exit code once the program has ended (killed after `timeout` seconds)."""
