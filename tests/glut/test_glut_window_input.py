@@ -27,7 +27,7 @@ class Probe(WindowedProgram):
         self.expect("display 320 240")
         # The pointer inside the window: without a window manager the keyboard focus
         # follows it.
-        self.do("mousemove", "--window", self.window, 300, 230)
+        self.do("mousemove", 700, 600, "mousemove", "--window", self.window, 300, 230)
         self.expect("passive 300 230")
 
     def lines(self):
