@@ -109,6 +109,9 @@ def _deliver(st, event):
     elif kind == "menu":
         _choose_menu(st, win, event[1])
     elif kind == "reshape":
+        if st.window_system is not None:  # a real window: resize it, its Configure follows
+            st.window_system.configure(win, {"width": event[1], "height": event[2]})
+            return
         _configure_notify(st, win, event[1], event[2])
         _process_system_events(st)
 

@@ -210,3 +210,16 @@ def test_window_calls_reach_the_tk_window(no_mode_env, monkeypatch, xserver):
     glut._state.window_system.pump()
     assert (view.top.winfo_rootx(), view.top.winfo_rooty()) == (40, 30)
     assert glut.glutGet(glut.GLUT_SCREEN_WIDTH) == 1024         # the real screen's
+
+
+def test_a_scripted_reshape_resizes_the_real_window(no_mode_env, monkeypatch, xserver):
+    monkeypatch.setenv("DISPLAY", xserver.display)
+    glut.set_window_mode("window")
+    start_program()
+    sizes = []
+    glut.glutReshapeFunc(lambda w, h: sizes.append((w, h)))
+    glut.configure_headless(keys=["reshape:200x120"], frames=2)
+    glutMainLoop()
+    view = glut._state.window_system.views[1]
+    assert sizes[-1] == (200, 120) and glut._state.windows[0].ctx.fb.width == 200
+    assert (view.canvas.winfo_width(), view.canvas.winfo_height()) == (200, 120)
