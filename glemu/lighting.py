@@ -80,9 +80,9 @@ def _values(params, count, integer_colour=False, initial=None):
     """params (a number or a sequence, as PyOpenGL accepts them) as `count` floats. A shorter
     vector is completed from `initial` (see _call.pad_vector) when given, else it is
     GL_INVALID_VALUE."""
-    if isinstance(params, numbers.Number) or np.ndim(params) == 0:
-        params = [params]
-    vals = [float(x) for x in list(np.asarray(params).reshape(-1))[:count]]
+    # Through a float array, not a list of the items: a ctypes scalar such as GLfloat(50.0)
+    # (which PyOpenGL accepts for a pointer argument) then reads as its value.
+    vals = [float(x) for x in np.asarray(params, np.float64).reshape(-1)[:count]]
     if integer_colour:
         vals = [_int_to_unit(x) for x in vals]
     if len(vals) < count:

@@ -171,4 +171,14 @@ def glIndexMask(st, mask):
     st.index_mask = int(mask) & 0xFFFFFFFF
 
 
-__all__ = sorted(n for n in dir() if n.startswith("gl") or (n.startswith("GL") and not n.startswith("GL_")))
+# --- PyOpenGL's text helper: OpenGL.GL and OpenGL.GLUT both export it, and programs written
+# for PyOpenGL 3 use it to compare keyboard callback keys (bytes) with literals. ---------------
+def as_8_bit(x, encoding="utf-8"):
+    """x as bytes: text encoded, bytes as they are, anything else through str()."""
+    if isinstance(x, bytes):
+        return x
+    return str(x).encode(encoding)
+
+
+__all__ = sorted([n for n in dir() if n.startswith("gl") or (n.startswith("GL") and not n.startswith("GL_"))]
+                 + ["as_8_bit"])

@@ -31,7 +31,7 @@ LATER_VERSIONS = ("1_2", "1_3", "1_4", "1_5", "2_0", "2_1", "3_0", "3_1", "3_2",
 EXCEPTIONS = {
     # PyOpenGL's machinery: platform binding, array handlers, context data, error-checking
     # hooks, wrapper classes, extension loaders, its Python-2/3 helpers and ctypes re-exports.
-    "ARRAY_TYPE_TO_CONSTANT", "ArgumentError", "Constant", "Error", "as_8_bit", "bytes", "c_int",
+    "ARRAY_TYPE_TO_CONSTANT", "ArgumentError", "Constant", "Error", "bytes", "c_int",
     "c_ubyte", "c_void_p", "int32_t", "int64_t", "long", "size_t", "sizeof", "unicode",
     "FUNCTION_TYPE", "PLATFORM", "CurrentContextIsValid", "INITIALIZED", "HAVE_FREEGLUT",
     "GLUTCallback", "GLUTMenuCallback", "GLUTTimerCallback", "glutGetProcAddress",
