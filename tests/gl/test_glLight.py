@@ -161,3 +161,14 @@ def test_spot_cutoff_excludes_the_surface():
     assert tuple(lit_quad()[:3]) == (0, 0, 0)
     glLightfv(GL_LIGHT0, GL_SPOT_DIRECTION, (0.0, 0.0, -1.0))  # towards the quad
     assert lit_quad()[0] > 100
+
+
+def test_a_ctypes_scalar_reads_as_its_value():
+    """PyOpenGL takes a ctypes scalar for a pointer argument (GLfloat(45.0) for a float*)."""
+    new_ctx()
+    glLightfv(GL_LIGHT0, GL_SPOT_CUTOFF, GLfloat(45.0))
+    assert glGetLightfv(GL_LIGHT0, GL_SPOT_CUTOFF) == 45.0
+    glLightiv(GL_LIGHT1, GL_SPOT_EXPONENT, GLint(3))
+    assert glGetLightfv(GL_LIGHT1, GL_SPOT_EXPONENT) == 3.0
+    assert error_of(glLightfv, GL_LIGHT0, GL_SPOT_CUTOFF, GLfloat(95.0)) == GL_INVALID_VALUE
+    assert glGetLightfv(GL_LIGHT0, GL_SPOT_CUTOFF) == 45.0

@@ -168,3 +168,16 @@ def test_color_material_inside_begin_follows_each_vertex():
     glEnd()
     got = [tuple(read_rgba()[8, 2 + 4 * k][:3]) for k in range(3)]
     assert got == [(255, 0, 0), (0, 255, 51), (0, 0, 255)]
+
+
+def test_a_ctypes_scalar_reads_as_its_value():
+    """PyOpenGL takes a ctypes scalar where the C call takes a pointer, as PyOpenGL-Demo's
+    GLUT/tom/cone.py does with glMaterialfv(GL_FRONT, GL_SHININESS, GLfloat(50.0))."""
+    new_ctx()
+    glMaterialfv(GL_FRONT, GL_SHININESS, GLfloat(50.0))
+    assert glGetMaterialfv(GL_FRONT, GL_SHININESS) == 50.0
+    glMaterialiv(GL_BACK, GL_SHININESS, GLint(7))
+    assert glGetMaterialfv(GL_BACK, GL_SHININESS) == 7.0
+    # Out of range the same way as a Python float: GL_INVALID_VALUE, material untouched.
+    assert error_of(glMaterialfv, GL_FRONT, GL_SHININESS, GLfloat(200.0)) == GL_INVALID_VALUE
+    assert glGetMaterialfv(GL_FRONT, GL_SHININESS) == 50.0

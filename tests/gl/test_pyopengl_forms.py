@@ -170,3 +170,15 @@ def test_empty_vector_is_still_invalid_value():
     from glhelpers import error_of
     assert error_of(glLightfv, GL_LIGHT0, GL_AMBIENT, ()) == GL_INVALID_VALUE
     assert error_of(glFogfv, GL_FOG_COLOR, ()) == GL_INVALID_VALUE
+
+
+def test_as_8_bit_is_pyopengls():
+    """OpenGL.GL and OpenGL.GLUT export as_8_bit; PyOpenGL-Demo's gears.py compares its
+    keyboard callback's key with as_8_bit("z")."""
+    for x in ("z", b"Z", "\u00e9", 3, 2.5):
+        assert isinstance(as_8_bit(x), bytes)
+    assert (as_8_bit("z"), as_8_bit(b"Z"), as_8_bit("\u00e9"), as_8_bit(3)) == (b"z", b"Z", b"\xc3\xa9", b"3")
+    real = pytest.importorskip("OpenGL._bytes", reason="PyOpenGL absent: nothing to compare with")
+    for x in ("z", b"Z", "\u00e9", 3, 2.5, "\u00e9", "latin"):
+        assert as_8_bit(x) == real.as_8_bit(x)
+    assert as_8_bit("\u00e9", "latin-1") == real.as_8_bit("\u00e9", "latin-1") == b"\xe9"
