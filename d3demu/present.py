@@ -66,7 +66,8 @@ def _output():
     return None if text.strip().lower() in ("", "none") else text
 
 
-def _quiet():
+def quiet():
+    """Whether the program's end says nothing on stderr (quiet= or GLEMU_QUIET)."""
     if "quiet" in _overrides:
         return bool(_overrides["quiet"])
     return os.environ.get("GLEMU_QUIET", "0") not in ("0", "no", "false", "")
@@ -138,7 +139,7 @@ def _write_invisible_planes(path, index, fb, cleared_depth):
     if planes and fb is not None:
         write_planes(path, planes, stencil=fb.stencil_values() if fb.stencil_bits else None,
                      depth=fb.depth_values() if fb.depth_bits else None, depth_max=fb.ds_format.depth_max,
-                     cleared=cleared_depth, quiet=_quiet(), prefix="d3demu")
+                     cleared=cleared_depth, quiet=quiet(), prefix="d3demu")
     if _run.steps is not None:
         if index + 1 < _steps_frame():
             _run.steps.restart(fb.stencil_values() if fb is not None else None)
@@ -149,4 +150,4 @@ def _write_invisible_planes(path, index, fb, cleared_depth):
 
 @atexit.register
 def _report_at_exit():
-    report("d3demu", [p for _, p in _run.frames if p], _quiet())
+    report("d3demu", [p for _, p in _run.frames if p], quiet())

@@ -14,6 +14,8 @@ it does).
 """
 import ctypes
 import math
+import sys
+import time
 
 from d3demu import *  # noqa: F401,F403
 from d3demu import present
@@ -25,7 +27,9 @@ TRUE, FALSE = 1, 0
 def D3DFrame_WinMain(name, argv, ParseCommandLine, steps, Render, ShowFrame, Cleanup, FrameMove=None):
     """WinMain of a D3DFrame sample: parse the command line, run the initialisation steps,
     then the message loop (render, show, move) until the wanted frames were presented
-    (d3demu's stand-in for WM_QUIT), and clean up. Returns the process exit code."""
+    (d3demu's stand-in for WM_QUIT), and clean up. Returns the process exit code.
+    Like the framework's frame-rate statistics, it says what the frames cost: one line
+    on stderr at the end, in glemu.glut's format (quiet, GLEMU_QUIET=1, leaves it out)."""
     ParseCommandLine(argv)
     for step in steps:
         hr = step()
@@ -33,7 +37,9 @@ def D3DFrame_WinMain(name, argv, ParseCommandLine, steps, Render, ShowFrame, Cle
             print("%s: %s failed: %s" % (name, step.__name__, hresult_name(hr)))
             Cleanup()
             return 1
+    frame_ms = []
     while not present.done():
+        start = time.perf_counter()
         hr = Render()
         if SUCCEEDED(hr):
             hr = ShowFrame()
@@ -42,7 +48,12 @@ def D3DFrame_WinMain(name, argv, ParseCommandLine, steps, Render, ShowFrame, Cle
             break
         if FrameMove is not None:
             FrameMove()
+        frame_ms.append((time.perf_counter() - start) * 1000.0)
     Cleanup()
+    if frame_ms and not present.quiet():
+        n = len(frame_ms)
+        print(f"{name}: {n} frame{'s' if n != 1 else ''}, {sum(frame_ms) / n:.1f} ms per frame "
+              f"(min {min(frame_ms):.1f}, max {max(frame_ms):.1f})", file=sys.stderr)
     return 0
 
 

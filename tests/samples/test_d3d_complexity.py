@@ -3,6 +3,8 @@ stencil read back with Lock and compared with a count of the scene's triangles o
 pixel centre made here from the geometry (a plain edge-function coverage test in numpy);
 the picture shows each count in its colour-map colour; the bad variant (colour quads
 without the stencil test) shows one colour everywhere."""
+import re
+
 import numpy as np
 from PIL import Image
 
@@ -60,7 +62,9 @@ def test_program_writes_its_png(tmp_path):
     assert stdout == ""
     png = np.asarray(Image.open(tmp_path / "out" / f"{NAME}.png"))
     assert png.shape == (480, 480, 3)
-    assert stderr.strip() == f"d3demu: wrote out/{NAME}.png"
+    frames, wrote = stderr.strip().split("\n")
+    assert wrote == f"d3demu: wrote out/{NAME}.png"
+    assert re.fullmatch(rf"{NAME}: 1 frame, [0-9.]+ ms per frame \(min [0-9.]+, max [0-9.]+\)", frames)
 
 
 def test_counts_are_the_triangles_over_each_pixel():

@@ -5,6 +5,7 @@ glDrawPixels reads them); each pixel then shows the first scene where the refere
 below the pattern and the second elsewhere, checked against each scene drawn alone (the
 stencil set by the test, through Lock, so that one scene passes everywhere)."""
 import math
+import re
 
 import numpy as np
 import pytest
@@ -79,7 +80,9 @@ def test_program_writes_its_png(tmp_path):
     assert stdout == ""
     png = np.asarray(Image.open(tmp_path / "out" / f"{NAME}.png"))
     assert png.shape == (400, 400, 3)
-    assert stderr.strip() == f"d3demu: wrote out/{NAME}.png"
+    frames, wrote = stderr.strip().split("\n")
+    assert wrote == f"d3demu: wrote out/{NAME}.png"
+    assert re.fullmatch(rf"{NAME}: 1 frame, [0-9.]+ ms per frame \(min [0-9.]+, max [0-9.]+\)", frames)
 
 
 @pytest.mark.parametrize("mode", [0, 2, 3, 4])

@@ -2,6 +2,8 @@
 and the seed's promises checked on the buffers read back with Lock: the reflection only
 inside the floor's stencil region, and every shadow pixel blended exactly once (50% of the
 floor's colour there, never 25%); the bad variants (stencil off) show the artifacts."""
+import re
+
 import numpy as np
 from PIL import Image
 
@@ -34,7 +36,9 @@ def test_program_writes_its_png(tmp_path):
     assert stdout == ""
     png = np.asarray(Image.open(tmp_path / "out" / f"{NAME}.png"))
     assert png.shape == (300, 300, 3)
-    assert stderr.strip() == f"d3demu: wrote out/{NAME}.png"
+    frames, wrote = stderr.strip().split("\n")
+    assert wrote == f"d3demu: wrote out/{NAME}.png"
+    assert re.fullmatch(rf"{NAME}: 1 frame, [0-9.]+ ms per frame \(min [0-9.]+, max [0-9.]+\)", frames)
 
 
 def test_main_presents_the_render_target(tmp_path):

@@ -3,6 +3,8 @@ stencil read back with Lock and checked against an independent ray cast of the s
 (how many occluders stand between each visible point and the light), and the picture
 checked against the lit and unlit renderings: the lit colour exactly where the count is 0,
 the unlit one elsewhere. The bad variant (parity, INVERT) lights where two volumes overlap."""
+import re
+
 import numpy as np
 from PIL import Image
 
@@ -107,7 +109,9 @@ def test_program_writes_its_png(tmp_path):
     assert stdout == ""
     png = np.asarray(Image.open(tmp_path / "out" / f"{NAME}.png"))
     assert png.shape == (300, 300, 3)
-    assert stderr.strip() == f"d3demu: wrote out/{NAME}.png"
+    frames, wrote = stderr.strip().split("\n")
+    assert wrote == f"d3demu: wrote out/{NAME}.png"
+    assert re.fullmatch(rf"{NAME}: 1 frame, [0-9.]+ ms per frame \(min [0-9.]+, max [0-9.]+\)", frames)
 
 
 def test_stencil_counts_the_volumes_around_each_visible_point():
