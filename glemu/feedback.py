@@ -196,26 +196,72 @@ def feedback_batch(st, ps, kind, clip, attrs, idx, prov, texcoords, edges=None):
     if kind == "triangles" and st.polygon_mode != (E.GL_FILL, E.GL_FILL):
         values = _polygon_mode_records(st, ps, f.type, clip, a, ncol, idx.reshape(-1, 3), prov, edges)
     elif kind == "triangles":
-        values = _polygon_records(ps, f.type, clip, a, ncol, idx.reshape(-1, 3), prov)
+        tris = mesa_vertex_order(idx.reshape(-1, 3), edges)
+        values = _polygon_records(ps, f.type, clip, a, ncol, tris, prov, _cull_stage(st))
     elif kind == "lines":
         segs = idx.reshape(-1, 2)
-        # The stipple counter resets where a new glBegin starts (GL_LINES: every segment):
-        # there a segment does not begin at the previous segment's end vertex.
-        reset = np.ones(len(segs), bool)
-        reset[1:] = segs[1:, 0] != segs[:-1, 1]
+        # Every line is a GL_LINE_TOKEN, as in Mesa: the spec puts GL_LINE_RESET_TOKEN where
+        # the stipple counter resets (each GL_LINES segment, each strip's first), but Mesa's
+        # feedback stage only writes it after a reset_stipple_counter call, which only its
+        # polygon-mode stage makes (gallium draw_pipe_unfilled.c; the decomposer's reset
+        # flags go to the stipple stage, absent in feedback). See _polygon_mode_records.
+        reset = np.zeros(len(segs), bool)
         values = _line_records(ps, f.type, clip, a, ncol, segs, prov, reset)
     else:
         values = _point_records(ps, f.type, clip, a, ncol, idx.reshape(-1))
     _append(f, values)
 
 
-def _polygon_records(ps, type, clip, a, ncol, tris, prov):
-    counts, verts = F.feedback_triangles(clip, a, ncol, tris, prov, ps.i, ps.f)
-    keep = np.flatnonzero(counts)
-    counts = counts[keep]
-    rows = (keep[:, None] * F.MAX_CLIP_VERTS + np.arange(F.MAX_CLIP_VERTS)).reshape(-1)
-    rows = rows[(np.arange(F.MAX_CLIP_VERTS)[None, :] < counts[:, None]).reshape(-1)]
-    return _records(type, E.GL_POLYGON_TOKEN, verts[rows], counts, with_count=True)
+def mesa_vertex_order(tris, edges):
+    """The batch's triangles (glemu/immediate.py decompose's order) with their vertices
+    in the order Mesa's draw module emits them to feedback (gallium draw_decompose_tmp.h,
+    last vertex provoking): a quad a b c d as (a b d) (b c d), where glemu rasterizes
+    (a b c) (a c d); a quad-strip quad (2 0 3) (0 1 3); a polygon's triangle j as
+    (j+1 j+2 0). Triangles, strips and fans are already in that order. The primitive
+    class comes from the edge masks (glemu/polygon.py); the split of what is drawn stays
+    glemu's (glemu/quads.py)."""
+    from .polygon import CLASS_POLYGON, CLASS_QUAD, CLASS_QUAD_STRIP, CLASS_SHIFT, POLYGON_START
+    if edges is None or not len(tris):
+        return tris
+    e = np.asarray(edges, np.int64)
+    cls = (e >> CLASS_SHIFT) & 3
+    if not (cls != 0).any():
+        return tris
+    out = np.array(tris, copy=True)
+    # Quads and quad-strip quads are pairs (first, second) of triangles, the first with
+    # the polygon-start bit.
+    for c in (CLASS_QUAD, CLASS_QUAD_STRIP):
+        first = np.flatnonzero((cls == c) & ((e & POLYGON_START) != 0))
+        if not len(first):
+            continue
+        A, B = tris[first], tris[first + 1]
+        if c == CLASS_QUAD:         # A = (a b c), B = (a c d)
+            out[first] = np.stack([A[:, 0], A[:, 1], B[:, 2]], axis=1)
+            out[first + 1] = np.stack([A[:, 1], A[:, 2], B[:, 2]], axis=1)
+        else:                       # A = (q q+1 q+3), B = (q q+3 q+2)
+            out[first] = np.stack([B[:, 2], A[:, 0], A[:, 2]], axis=1)
+            out[first + 1] = A
+    poly = cls == CLASS_POLYGON
+    out[poly] = tris[poly][:, [1, 2, 0]]
+    return out
+
+
+def _cull_stage(st):
+    """Whether Mesa's cull stage runs (gallium draw_pipe_validate.c): culling on, or what
+    needs a triangle's facing or slope (two-sided colour, a polygon offset, a polygon mode
+    other than fill). It drops zero-area triangles and judges facing per emitted triangle."""
+    en = st.enabled
+    return bool(en[E.GL_CULL_FACE] or st.two_sided_color or en[E.GL_POLYGON_OFFSET_FILL]
+                or en[E.GL_POLYGON_OFFSET_LINE] or en[E.GL_POLYGON_OFFSET_POINT]
+                or st.polygon_mode != (E.GL_FILL, E.GL_FILL))
+
+
+def _polygon_records(ps, type, clip, a, ncol, tris, prov, need_det):
+    """Polygon records of triangles in Mesa's vertex order: each a triangle (3 vertices),
+    a clipped one as the fan Mesa cuts its clipped polygon into (core/feedback.py)."""
+    n, verts, _ = F.feedback_triangles_mesa(clip, a, ncol, np.ascontiguousarray(tris, np.int64),
+                                           prov, need_det, ps.i, ps.f)
+    return _records(type, E.GL_POLYGON_TOKEN, verts[:3 * n], np.full(n, 3, np.int64), with_count=True)
 
 
 def _line_records(ps, type, clip, a, ncol, segs, prov, reset):
@@ -254,7 +300,7 @@ def _polygon_mode_records(st, ps, type, clip, a, ncol, tris, prov, edges):
     keep, front, mode = classify(st, clip, tris)
     mode = np.where(keep, mode, 0)
     bounds = [0, *(np.flatnonzero(np.diff(mode)) + 1), len(mode)]
-    corners = slope = None
+    corners = slope = mesa_tris = None
     order = {}
     out = []
     for s0, s1 in zip(bounds[:-1], bounds[1:]):
@@ -262,7 +308,9 @@ def _polygon_mode_records(st, ps, type, clip, a, ncol, tris, prov, edges):
         if m == 0:
             continue
         if m == E.GL_FILL:
-            out.append(_polygon_records(ps, type, clip, a, ncol, tris[s0:s1], prov[s0:s1]))
+            if mesa_tris is None:
+                mesa_tris = mesa_vertex_order(tris, edges)
+            out.append(_polygon_records(ps, type, clip, a, ncol, mesa_tris[s0:s1], prov[s0:s1], True))
             continue
         as_lines = m == E.GL_LINE
         if corners is None:
