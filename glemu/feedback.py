@@ -47,6 +47,9 @@ class FeedbackState:
         self.type = E.GL_2D
         self.chunks = []        # float32 arrays of tokens and values, in order
         self.count = 0
+        # A stipple reset not yet reported with a GL_LINE_RESET_TOKEN (Mesa's feedback
+        # stage keeps it for the context's life, across glRenderMode calls).
+        self.pending_reset = False
 
 
 def _fb(st):
@@ -193,75 +196,110 @@ def feedback_batch(st, ps, kind, clip, attrs, idx, prov, texcoords, edges=None):
     clip = np.ascontiguousarray(clip, np.float64)
     idx = np.ascontiguousarray(idx, np.int64)
     prov = np.ascontiguousarray(prov, np.int64)
-    if kind == "triangles" and st.polygon_mode != (E.GL_FILL, E.GL_FILL):
-        values = _polygon_mode_records(st, ps, f.type, clip, a, ncol, idx.reshape(-1, 3), prov, edges)
-    elif kind == "triangles":
-        tris = mesa_vertex_order(idx.reshape(-1, 3), edges)
-        values = _polygon_records(ps, f.type, clip, a, ncol, tris, prov, _cull_stage(st))
+    if kind == "triangles":
+        values = _polygon_records(st, ps, f, clip, a, ncol, idx.reshape(-1, 3), prov, edges)
     elif kind == "lines":
         segs = idx.reshape(-1, 2)
-        # Every line is a GL_LINE_TOKEN, as in Mesa: the spec puts GL_LINE_RESET_TOKEN where
-        # the stipple counter resets (each GL_LINES segment, each strip's first), but Mesa's
-        # feedback stage only writes it after a reset_stipple_counter call, which only its
-        # polygon-mode stage makes (gallium draw_pipe_unfilled.c; the decomposer's reset
-        # flags go to the stipple stage, absent in feedback). See _polygon_mode_records.
+        # The spec puts GL_LINE_RESET_TOKEN where the stipple counter resets (each GL_LINES
+        # segment, each strip's first); Mesa's feedback stage writes it only for the first
+        # line after a reset_stipple_counter call, which only its polygon-mode stage makes
+        # (gallium draw_pipe_unfilled.c; the primitive decomposer's reset flags go to the
+        # stipple stage, which feedback leaves out). glemu follows Mesa: a reset pending
+        # from a polygon drawn as lines (f.pending_reset) goes to the first line here.
         reset = np.zeros(len(segs), bool)
+        if f.pending_reset and len(segs):
+            reset[0] = True
         values = _line_records(ps, f.type, clip, a, ncol, segs, prov, reset)
+        if len(values):
+            f.pending_reset = False
     else:
         values = _point_records(ps, f.type, clip, a, ncol, idx.reshape(-1))
     _append(f, values)
 
 
 def mesa_vertex_order(tris, edges):
-    """The batch's triangles (glemu/immediate.py decompose's order) with their vertices
-    in the order Mesa's draw module emits them to feedback (gallium draw_decompose_tmp.h,
-    last vertex provoking): a quad a b c d as (a b d) (b c d), where glemu rasterizes
-    (a b c) (a c d); a quad-strip quad (2 0 3) (0 1 3); a polygon's triangle j as
-    (j+1 j+2 0). Triangles, strips and fans are already in that order. The primitive
-    class comes from the edge masks (glemu/polygon.py); the split of what is drawn stays
-    glemu's (glemu/quads.py)."""
-    from .polygon import CLASS_POLYGON, CLASS_QUAD, CLASS_QUAD_STRIP, CLASS_SHIFT, POLYGON_START
-    if edges is None or not len(tris):
-        return tris
+    """The batch's triangles (glemu/immediate.py decompose's order, edge masks of
+    glemu/polygon.py) in the vertex order and with the flags Mesa's draw module gives them
+    (gallium draw_decompose_tmp.h, last vertex provoking): a quad a b c d as (a b d)
+    (b c d), where glemu rasterizes (a b c) (a c d); a quad-strip quad (2 0 3) (0 1 3); a
+    polygon's triangle j as (j+1 j+2 0); triangles, strips and fans as they are. Flags
+    (core/feedback.py): bit k, the edge from vertex k to k + 1 is a boundary edge;
+    FLAG_RESET on each polygon's first triangle. What is drawn keeps glemu's split
+    (glemu/quads.py)."""
+    from .polygon import ALL_EDGES, CLASS_POLYGON, CLASS_QUAD, CLASS_QUAD_STRIP, CLASS_SHIFT, POLYGON_START
+    m = len(tris)
+    if edges is None:
+        return tris, np.full(m, ALL_EDGES | F.FLAG_RESET, np.int64)
     e = np.asarray(edges, np.int64)
     cls = (e >> CLASS_SHIFT) & 3
+    bits = e & ALL_EDGES
+    start = ((e & POLYGON_START) != 0) | (cls == 0)
+    flags = bits | np.where(start, F.FLAG_RESET, 0)
     if not (cls != 0).any():
-        return tris
+        return tris, flags
     out = np.array(tris, copy=True)
-    # Quads and quad-strip quads are pairs (first, second) of triangles, the first with
-    # the polygon-start bit.
+
+    def bit(rows, k):
+        return (bits[rows] >> k) & 1
+    # Quads and quad-strip quads are pairs (A, B) of triangles, A with the start bit.
     for c in (CLASS_QUAD, CLASS_QUAD_STRIP):
-        first = np.flatnonzero((cls == c) & ((e & POLYGON_START) != 0))
-        if not len(first):
+        A = np.flatnonzero((cls == c) & ((e & POLYGON_START) != 0))
+        if not len(A):
             continue
-        A, B = tris[first], tris[first + 1]
-        if c == CLASS_QUAD:         # A = (a b c), B = (a c d)
-            out[first] = np.stack([A[:, 0], A[:, 1], B[:, 2]], axis=1)
-            out[first + 1] = np.stack([A[:, 1], A[:, 2], B[:, 2]], axis=1)
-        else:                       # A = (q q+1 q+3), B = (q q+3 q+2)
-            out[first] = np.stack([B[:, 2], A[:, 0], A[:, 2]], axis=1)
-            out[first + 1] = A
-    poly = cls == CLASS_POLYGON
+        B = A + 1
+        ta, tb = tris[A], tris[B]
+        if c == CLASS_QUAD:         # A = (a b c), B = (a c d) -> (a b d), (b c d)
+            out[A] = np.stack([ta[:, 0], ta[:, 1], tb[:, 2]], axis=1)
+            out[B] = np.stack([ta[:, 1], ta[:, 2], tb[:, 2]], axis=1)
+            fa = bit(A, 0) | bit(B, 2) << 2
+            fb = bit(A, 1) | bit(B, 1) << 1
+        else:                       # A = (q q+1 q+3), B = (q q+3 q+2) -> (q+2 q q+3), (q q+1 q+3)
+            out[A] = np.stack([tb[:, 2], ta[:, 0], ta[:, 2]], axis=1)
+            out[B] = ta
+            fa = bit(B, 2) | bit(B, 1) << 2
+            fb = bit(A, 0) | bit(A, 1) << 1
+        flags[A] = fa | F.FLAG_RESET
+        flags[B] = fb
+    poly = np.flatnonzero(cls == CLASS_POLYGON)
     out[poly] = tris[poly][:, [1, 2, 0]]
-    return out
+    flags[poly] = bit(poly, 1) | bit(poly, 2) << 1 | bit(poly, 0) << 2 | np.where(start[poly], F.FLAG_RESET, 0)
+    return out, flags
 
 
 def _cull_stage(st):
     """Whether Mesa's cull stage runs (gallium draw_pipe_validate.c): culling on, or what
     needs a triangle's facing or slope (two-sided colour, a polygon offset, a polygon mode
-    other than fill). It drops zero-area triangles and judges facing per emitted triangle."""
+    other than fill). It drops zero-area triangles and judges facing per triangle."""
     en = st.enabled
     return bool(en[E.GL_CULL_FACE] or st.two_sided_color or en[E.GL_POLYGON_OFFSET_FILL]
                 or en[E.GL_POLYGON_OFFSET_LINE] or en[E.GL_POLYGON_OFFSET_POINT]
                 or st.polygon_mode != (E.GL_FILL, E.GL_FILL))
 
 
-def _polygon_records(ps, type, clip, a, ncol, tris, prov, need_det):
-    """Polygon records of triangles in Mesa's vertex order: each a triangle (3 vertices),
-    a clipped one as the fan Mesa cuts its clipped polygon into (core/feedback.py)."""
-    n, verts, _ = F.feedback_triangles_mesa(clip, a, ncol, np.ascontiguousarray(tris, np.int64),
-                                           prov, need_det, ps.i, ps.f)
-    return _records(type, E.GL_POLYGON_TOKEN, verts[:3 * n], np.full(n, 3, np.int64), with_count=True)
+_MODE_CODES = {E.GL_FILL: F.MODE_FILL, E.GL_LINE: F.MODE_LINE, E.GL_POINT: F.MODE_POINT}
+_RECORD_TOKENS = np.array([E.GL_POINT_TOKEN, E.GL_LINE_TOKEN, E.GL_LINE_RESET_TOKEN, E.GL_POLYGON_TOKEN],
+                          np.float32)
+_RECORD_VERTICES = np.array([1, 2, 2, 3], np.int64)
+
+
+def _polygon_records(st, ps, f, clip, a, ncol, tris, prov, edges):
+    """Records of a batch of triangles as Mesa writes them (core/feedback.py
+    feedback_polygons_mesa): polygons of three vertices, or under glPolygonMode lines and
+    points; facing, culling, two-sided colour and polygon offset as Mesa's pipeline
+    decides them. glPolygonOffset's units do not show (Mesa's feedback has no depth
+    buffer resolution to scale them by), its factor does."""
+    mtris, flags = mesa_vertex_order(tris, edges)
+    en = st.enabled
+    offset = np.array([en[E.GL_POLYGON_OFFSET_FILL], en[E.GL_POLYGON_OFFSET_LINE],
+                       en[E.GL_POLYGON_OFFSET_POINT], st.polygon_offset[0]], np.float64)
+    modes = np.array([_MODE_CODES[st.polygon_mode[0]], _MODE_CODES[st.polygon_mode[1]]], np.int64)
+    n_rec, kinds, n_rows, rows, pending = F.feedback_polygons_mesa(
+        clip, a, ncol, np.ascontiguousarray(mtris, np.int64), prov, np.ascontiguousarray(flags, np.int64),
+        modes, _cull_stage(st), offset, int(f.pending_reset), ps.i, ps.f)
+    f.pending_reset = bool(pending)
+    kinds = kinds[:n_rec]
+    return _records(f.type, _RECORD_TOKENS[kinds], rows[:n_rows], _RECORD_VERTICES[kinds],
+                    with_count=kinds == F.REC_POLYGON)
 
 
 def _line_records(ps, type, clip, a, ncol, segs, prov, reset):
@@ -281,80 +319,6 @@ def _point_records(ps, type, clip, a, ncol, idx):
     keep, verts = F.feedback_points(clip, a, ncol, idx, ps.i, ps.f)
     k = np.flatnonzero(keep)
     return _records(type, E.GL_POINT_TOKEN, verts[k], np.ones(len(k), np.int64))
-
-
-def _polygon_mode_records(st, ps, type, clip, a, ncol, tris, prov, edges):
-    """Triangles under glPolygonMode: each polygon, in submission order, as a polygon
-    record (GL_FILL), as line records of its boundary edges (GL_LINE: the first reported
-    one of each polygon a GL_LINE_RESET_TOKEN) or as point records of the (clipped)
-    polygon's vertices that start them (GL_POINT), in Mesa's order (glemu/polygon.py mesa_order). Facing,
-    culling, flat and two-sided colour and the line/point polygon offset are decided as
-    for drawing (glemu/polygon.py draw_polygons). Edges are clipped against the view
-    volume as lines (a cut along its faces is no edge, as Mesa); polygons that a user clip
-    plane cuts are clipped as polygons first, so the cut along the plane is an edge (as
-    Mesa, and as drawing does)."""
-    from .polygon import (ALL_EDGES, classify, face_colours, mesa_order, offset_clip_z, ordered_edges,
-                          piece_edges, user_plane_pieces, window_depth_slope, without_user_planes)
-    if edges is None:
-        edges = np.full(len(tris), ALL_EDGES, np.uint8)
-    keep, front, mode = classify(st, clip, tris)
-    mode = np.where(keep, mode, 0)
-    bounds = [0, *(np.flatnonzero(np.diff(mode)) + 1), len(mode)]
-    corners = slope = mesa_tris = None
-    order = {}
-    out = []
-    for s0, s1 in zip(bounds[:-1], bounds[1:]):
-        m = mode[s0]
-        if m == 0:
-            continue
-        if m == E.GL_FILL:
-            if mesa_tris is None:
-                mesa_tris = mesa_vertex_order(tris, edges)
-            out.append(_polygon_records(ps, type, clip, a, ncol, mesa_tris[s0:s1], prov[s0:s1], True))
-            continue
-        as_lines = m == E.GL_LINE
-        if corners is None:
-            corners = face_colours(st, ps, a, tris, prov, front, ncol)
-            slope = window_depth_slope(st, clip, tris)
-        if as_lines not in order:
-            order[as_lines] = mesa_order(edges, as_lines)
-        pid, rank = (r[s0:s1] for r in order[as_lines])
-        t = tris[s0:s1]
-        enabled = st.enabled[E.GL_POLYGON_OFFSET_LINE if as_lines else E.GL_POLYGON_OFFSET_POINT]
-        c = np.ascontiguousarray(offset_clip_z(st, ps, clip, t, slope[s0:s1], enabled))
-        ca = np.ascontiguousarray(corners[s0:s1].reshape(3 * len(t), -1))
-        ti, k, _ = ordered_edges(edges[s0:s1], pid, rank)
-        segs = np.stack([3 * ti + k, 3 * ti + (k + 1) % 3], axis=1).astype(np.int64)
-        seg_pid, seg_rank = pid[ti], rank[ti, k]
-        run_ps = ps
-        if ps.i[S.I_CLIP_PLANES]:
-            # Polygons cut by a user plane are clipped first: the cut is an edge (as Mesa).
-            cut, pieces = user_plane_pieces(ps, c, ca, edges[s0:s1])
-            whole = ~cut[ti]
-            segs, seg_pid, seg_rank = segs[whole], seg_pid[whole], seg_rank[whole]
-            if pieces:
-                pc, pa, psegs, ptri, _ = piece_edges(pieces, as_lines)
-                segs = np.concatenate([segs, psegs + len(c)])
-                seg_pid = np.concatenate([seg_pid, pid[ptri]])
-                seg_rank = np.concatenate([seg_rank, 1000 + np.arange(len(psegs))])
-                c = np.ascontiguousarray(np.concatenate([c, pc]))
-                ca = np.ascontiguousarray(np.concatenate([ca, pa]))
-                order_ = np.lexsort((seg_rank, seg_pid))
-                segs, seg_pid = segs[order_], seg_pid[order_]
-            run_ps = without_user_planes(ps)
-        first = np.ones(len(segs), bool)
-        first[1:] = seg_pid[1:] != seg_pid[:-1]
-        segs = np.ascontiguousarray(segs, np.int64)
-        if as_lines:
-            out.append(_line_records(run_ps, type, c, ca, ncol, segs, segs[:, 0].copy(), first))
-        else:
-            # The vertices of the clipped polygon that start a boundary edge: the start of
-            # each boundary edge's part inside the volume (a vertex where the edge enters
-            # it is one, as in Mesa; where it leaves, the cut along the face is no edge).
-            keep, verts = F.feedback_lines(c, ca, ncol, segs, segs[:, 0].copy(), run_ps.i, run_ps.f)
-            kept = np.flatnonzero(keep)
-            out.append(_records(type, E.GL_POINT_TOKEN, verts[2 * kept], np.ones(len(kept), np.int64)))
-    return np.concatenate(out) if out else np.zeros(0, np.float32)
 
 
 def feedback_pixels(st, token):
@@ -380,22 +344,23 @@ def _vertex_values(type, verts):
 
 
 def _records(type, tokens, verts, counts, with_count=False):
-    """Token (one or per record), optional vertex count, then each record's vertices."""
+    """Token (one or per record), the vertex count where with_count (one or per record),
+    then each record's vertices."""
     if len(counts) == 0:
         return np.zeros(0, np.float32)
     vals = _vertex_values(type, verts).astype(np.float32)
     vsize = vals.shape[1]
-    head = 2 if with_count else 1
+    with_count = np.broadcast_to(np.asarray(with_count, bool), counts.shape)
+    head = 1 + with_count.astype(np.int64)
     lengths = head + counts * vsize
     starts = np.concatenate([[0], np.cumsum(lengths)[:-1]]).astype(np.int64)
     out = np.empty(int(lengths.sum()), np.float32)
     out[starts] = tokens
-    if with_count:
-        out[starts + 1] = counts
+    out[starts[with_count] + 1] = counts[with_count]
     # Each vertex's first value: its record's start + header + its rank in the record.
     rec = np.repeat(np.arange(len(counts)), counts)
     rank = np.arange(len(rec)) - np.repeat(np.cumsum(counts) - counts, counts)
-    first = starts[rec] + head + rank * vsize
+    first = starts[rec] + head[rec] + rank * vsize
     out[(first[:, None] + np.arange(vsize)).reshape(-1)] = vals.reshape(-1)
     return out
 

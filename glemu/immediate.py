@@ -419,8 +419,10 @@ glTexCoord4fv = glTexCoord4dv = glTexCoord4iv = glTexCoord4sv = _vector_form(glT
 # --- rectangles --------------------------------------------------------------------------
 @gl_call(kind="transform")
 def glRectf(st, x1, y1, x2, y2):
-    # The spec defines glRect as this polygon.
-    glBegin(E.GL_POLYGON)
+    # The spec defines glRect as this polygon; Mesa draws it as a GL_QUADS quad (main/
+    # api_arrayelt.c _mesa_Rectf), which covers the same pixels and shows as the quad's
+    # split in feedback and where a clipped rectangle is drawn (glemu/quads.py).
+    glBegin(E.GL_QUADS)
     glVertex2f(x1, y1)
     glVertex2f(x2, y1)
     glVertex2f(x2, y2)

@@ -89,14 +89,15 @@ def test_triangle_tokens_and_window_coordinates(px):
     assert list(fb[:11]) == [GL_POLYGON_TOKEN, 3, 1, 2, 0.75, 9, 2, 0.75, 1, 12, 0.0]
 
 
-def test_clipped_triangle_is_one_polygon(px):
-    # x = 24 lies outside the 16-pixel view volume: the triangle is cut at x = 16 into a
-    # quadrilateral, returned as one POLYGON_TOKEN with 4 vertices (spec: the clipped polygon).
+def test_clipped_triangle_is_the_fan_of_its_clipped_polygon(px):
+    # x = 24 lies outside the 16-pixel view volume: the triangle is cut at x = 16 into the
+    # quadrilateral v0..v3 = (0 0) (16 0) (16 8/3) (0 8), which comes out as Mesa's draw
+    # module emits it: the triangles (v1 v2 v0) (v2 v3 v0), one POLYGON_TOKEN each.
     n, fb = feedback(tri(GL_TRIANGLES, (0, 0, 0), (24, 0, 0), (0, 8, 0)))
-    assert n == 2 + 4 * 3
-    assert fb[0] == GL_POLYGON_TOKEN and fb[1] == 4
-    xy = fb[2:14].reshape(4, 3)[:, :2]
-    np.testing.assert_allclose(xy, [[0, 0], [16, 0], [16, 8 / 3], [0, 8]], atol=1e-5)
+    assert n == 2 * (2 + 3 * 3)
+    assert list(fb[[0, 1, 11, 12]]) == [GL_POLYGON_TOKEN, 3, GL_POLYGON_TOKEN, 3]
+    xy = np.concatenate([fb[2:11], fb[13:22]]).reshape(6, 3)[:, :2]
+    np.testing.assert_allclose(xy, [[16, 0], [16, 8 / 3], [0, 0], [16, 8 / 3], [0, 8], [0, 0]], atol=1e-5)
 
 
 def test_culled_triangles_are_left_out(px):
@@ -115,25 +116,40 @@ def test_points_outside_are_discarded(px):
     assert n == 6 and list(fb[:6]) == [GL_POINT_TOKEN, 3, 4, GL_POINT_TOKEN, 5, 6]
 
 
-def test_line_reset_token_starts_each_strip(px):
-    # The stipple counter resets at each GL_LINES segment and at the start of a strip or
-    # loop (spec 3.4.2), which is where GL_LINE_RESET_TOKEN goes (spec 5.3). Mesa 22 writes
-    # GL_LINE_TOKEN everywhere; the spec wins.
+def test_lines_are_line_tokens(px):
+    # The spec ties GL_LINE_RESET_TOKEN to stipple resets (each GL_LINES segment, the start
+    # of a strip or loop, 3.4.2 and 5.3); Mesa writes GL_LINE_TOKEN for all of them (its
+    # feedback only sees the resets of polygons drawn as lines), and glemu follows Mesa.
     def draw():
         tri(GL_LINE_STRIP, (1, 1, 0), (5, 1, 0), (5, 5, 0))()
         tri(GL_LINES, (1, 1, 0), (5, 1, 0), (5, 5, 0), (1, 5, 0))()
         tri(GL_LINE_LOOP, (1, 1, 0), (5, 1, 0), (5, 5, 0))()
     n, fb = feedback(draw, GL_2D)
     assert n == 7 * 5
-    tokens = list(fb[0:n:5])
-    R, L = GL_LINE_RESET_TOKEN, GL_LINE_TOKEN
-    assert tokens == [R, L, R, R, R, L, L]
-    assert list(fb[30:35]) == [L, 5, 5, 1, 1]   # the loop's closing segment
+    assert list(fb[0:n:5]) == [GL_LINE_TOKEN] * 7
+    assert list(fb[30:35]) == [GL_LINE_TOKEN, 5, 5, 1, 1]   # the loop's closing segment
+
+
+def test_reset_of_a_polygon_drawn_as_lines_carries_to_the_next_line(px):
+    # A polygon in line mode resets the stipple: its first line is GL_LINE_RESET_TOKEN.
+    # One whose lines are all clipped away leaves the reset to the next line reported.
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)
+
+    def draw():
+        glBegin(GL_TRIANGLES)
+        glEdgeFlag(GL_FALSE)
+        for v in ((1, 1, 0), (5, 1, 0), (5, 5, 0)):
+            glVertex3f(*v)
+        glEnd()
+        glEdgeFlag(GL_TRUE)
+        tri(GL_LINES, (1, 1, 0), (5, 1, 0), (5, 5, 0), (1, 5, 0))()
+    n, fb = feedback(draw, GL_2D)
+    assert list(fb[0:n:5]) == [GL_LINE_RESET_TOKEN, GL_LINE_TOKEN]
 
 
 def test_clipped_line_keeps_its_inside_part(px):
     n, fb = feedback(tri(GL_LINES, (4, 4, 0), (24, 4, 0)), GL_2D)
-    assert n == 5 and list(fb[:5]) == [GL_LINE_RESET_TOKEN, 4, 4, 16, 4]
+    assert n == 5 and list(fb[:5]) == [GL_LINE_TOKEN, 4, 4, 16, 4]
 
 
 def test_flat_shading_reports_provoking_colour(px):
@@ -215,7 +231,7 @@ def test_records_as_pyopengl_parses_them(px):
     tri(GL_TRIANGLES, (0, 0, 0), (4, 0, 0), (0, 4, 0))()
     glPassThrough(5.0)
     records = glRenderMode(GL_RENDER)
-    assert [r[0] for r in records] == [GL_POINT_TOKEN, GL_LINE_RESET_TOKEN, GL_POLYGON_TOKEN,
+    assert [r[0] for r in records] == [GL_POINT_TOKEN, GL_LINE_TOKEN, GL_POLYGON_TOKEN,
                                        GL_PASS_THROUGH_TOKEN]
     assert [len(r) for r in records] == [2, 3, 4, 2]
     p = records[0][1]
@@ -335,19 +351,22 @@ def test_edge_flags_in_a_display_list(px):
 
 
 def test_clipped_polygon_in_line_mode_keeps_the_inside_of_its_edges(px):
-    # The cut along the view volume's face is no edge (as Mesa); the rest is clipped.
+    # The cut along the view volume's face is no edge (as Mesa). The clipped polygon
+    # a (16 2) (16 y) c comes out as Mesa's fan (16 2) (16 y) a, (16 y) c a, whose edges
+    # a-(16 2), (16 y)-c, c-a it reports in that order.
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)
     n, fb = feedback(_polygon(GL_TRIANGLES, vs=((2, 2, 0), (24, 2, 0), (2, 10, 0))), GL_2D)
     recs = _records(n, fb)
+    y = 10 - 8 * 14 / 22
     assert [r[0] for r in recs] == [R, L, L]
-    assert recs[0][1] == [(2, 10), (2, 2)]
-    assert recs[1][1] == [(2, 2), (16, 2)]
-    np.testing.assert_allclose(recs[2][1], [(16, 10 - 8 * 14 / 22), (2, 10)], atol=1e-5)
+    assert recs[0][1] == [(2, 2), (16, 2)]
+    np.testing.assert_allclose(recs[1][1], [(16, y), (2, 10)], atol=1e-5)
+    assert recs[2][1] == [(2, 10), (2, 2)]
     glPolygonMode(GL_FRONT_AND_BACK, GL_POINT)
     n, fb = feedback(_polygon(GL_TRIANGLES, vs=((2, 2, 0), (24, 2, 0), (2, 10, 0))), GL_2D)
     recs = _records(n, fb)
     assert recs[0][1] == [(2, 2)] and recs[2][1] == [(2, 10)]
-    np.testing.assert_allclose(recs[1][1], [(16, 10 - 8 * 14 / 22)], atol=1e-5)
+    np.testing.assert_allclose(recs[1][1], [(16, y)], atol=1e-5)
 
 
 def test_per_face_modes_and_culling(px):

@@ -11,17 +11,12 @@ by a few float32 steps (2^-18 at 64) and depth by a few steps of 2^-24: position
 compared within 1e-4, depth and colours within 1e-6. A misplaced vertex is off by far
 more.
 
-Where the spec leaves the choice open or Mesa departs from it, the tests compare what
-is fixed and say why:
-- GL_LINE_RESET_TOKEN: the spec ties it to stipple resets (each GL_LINES segment, the
-  first segment of a strip or loop); Mesa 22 writes GL_LINE_TOKEN throughout. Tokens are
-  compared with the two merged; tests/gl/test_glRenderMode.py checks the placement.
-- Quads, polygons and clipped polygons: how they are cut into triangles is the
-  implementation's (Mesa splits a quad along 1-3 for feedback and fans clipped polygons
-  around a vertex of its choice, once with a degenerate triangle; glemu keeps its
-  rasterizer's 0-2 split and reports a clipped triangle as one polygon, as spec 5.3
-  describes). These are compared as regions: the same total area, the same distinct
-  vertices, the same colours at them.
+Where the spec leaves the choice open, glemu follows Mesa and these tests compare the
+streams exactly: quads, quad strips and polygons come out in Mesa's draw-module order
+(a quad split along 1-3), a clipped triangle as the fan Mesa cuts its clipped polygon
+into, plain lines as GL_LINE_TOKEN (Mesa writes GL_LINE_RESET_TOKEN only for polygons
+drawn as lines). tests/mesa/test_diff_feedback_streams.py covers the rest, random scenes
+among them.
 """
 import ctypes
 
@@ -245,6 +240,7 @@ REGIONS = {
 @pytest.mark.parametrize("name", list(REGIONS))
 def test_region_equals_mesa(name):
     compare_regions(REGIONS[name])
+    compare_exact(REGIONS[name])
 
 
 @requires_mesa
@@ -301,6 +297,7 @@ def test_user_clip_plane_polygon_equals_mesa():
         _clip_plane(g)
         prim("GL_TRIANGLE_FAN", FAN, RGB)(g)
     compare_regions(scene)
+    compare_exact(scene)
 
 
 # ---- glPolygonMode in feedback ---------------------------------------------------------
@@ -396,9 +393,9 @@ def test_polygon_mode_fill_back_equals_mesa():
 @pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
 def test_polygon_mode_clipped_equals_mesa(mode):
     """Polygons cut by the view volume: Mesa clips the triangle and draws no edge along the
-    volume's faces (its NVIDIA-like rule); glemu clips each edge as a line, which leaves the
-    same pieces. Mesa's order after clipping follows its re-fanned clip polygon, so the
-    records are compared as sets (lines as unordered pairs)."""
+    volume's faces (its NVIDIA-like rule), in the order of the fan it cuts the clipped
+    polygon into; glemu does the same (core/feedback.py), so the streams compare exactly,
+    and as sets (lines as unordered pairs) for a clearer message."""
     def scene(g):
         g.glPolygonMode(g.GL_FRONT_AND_BACK, getattr(g, mode))
         prim("GL_TRIANGLES", [(-0.5, -0.5, 0), (1.5, -0.5, 0), (0.5, 0.5, 0)], RGB)(g)
@@ -415,6 +412,7 @@ def test_polygon_mode_clipped_equals_mesa(mode):
             out.add((t, tuple(rows)))
         return out
     assert records(vg, ng) == records(vm, nm)
+    compare_exact(scene)
 
 
 @requires_mesa
@@ -433,12 +431,11 @@ def test_polygon_mode_user_clip_plane_equals_mesa(mode):
         _clip_plane(g)
         g.glPolygonMode(g.GL_FRONT_AND_BACK, getattr(g, mode))
         prim("GL_TRIANGLE_FAN", FAN, RGB)(g)
-        # (Not a quad: Mesa clips the triangles of a quad one by one, cut along 1-3, glemu
-        # along 0-2, so the cut edge is split at a different point: the split is the
-        # implementation's.)
         prim("GL_TRIANGLES", SQUARE[:3], RGB)(g)
+        prim("GL_QUADS", SQUARE, RGB)(g)
     (nm, vm), (ng, vg) = run_both(several)
 
     def records(values, n):
         return {(t, tuple(sorted(tuple(np.round(r, 3)) for r in v))) for t, v in parse(values, n, 0x0603)}
     assert records(vg, ng) == records(vm, nm)
+    compare_exact(several)
