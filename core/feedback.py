@@ -27,7 +27,6 @@ from . import state as S
 from .clip import (ALL_PLANES, MAX_CLIP_VERTS, N_FIXED_PLANES, clip_polygon_user, load_vertex, outcode_user,
                    plane_distance_user, to_window,
                    user_planes)
-from .points_lines import _clip_segment_user
 
 
 @njit(cache=True)
@@ -123,11 +122,32 @@ def feedback_triangles(clip, attrs, ncol, tris, prov, ist, fst):
 
 
 @njit(cache=True)
+def _clip_segment_mesa(a, b, zmin, up):
+    """Mesa's line clip (gallium draw_pipe_clip.c do_clip_line): (t0, t1), the parts cut
+    off the segment a->b at a's end and at b's end, as fractions of its length; the
+    segment is discarded when t0 + t1 >= 1 (so a piece of zero length left on a plane
+    is too), or (1, 1) when a distance is NaN or both ends are outside one plane."""
+    t0 = 0.0
+    t1 = 0.0
+    for p in range(N_FIXED_PLANES + up.shape[0]):
+        da = plane_distance_user(a, p, 1.0, 1.0, zmin, up)
+        db = plane_distance_user(b, p, 1.0, 1.0, zmin, up)
+        if not (da == da and db == db) or (da < 0.0 and db < 0.0):
+            return 1.0, 1.0
+        if db < 0.0:
+            t1 = max(t1, db / (db - da))
+        if da < 0.0:
+            t0 = max(t0, da / (da - db))
+    return t0, t1
+
+
+@njit(cache=True)
 def feedback_lines(clip, attrs, ncol, segs, prov, ist, fst):
     """Clip each segment against the view volume and project it.
 
     Returns (keep, verts): keep[s] is 1 when segment s survives clipping; verts[2s] and
-    verts[2s + 1] are its clipped end points (x_win, y_win, z_win, w_clip, colour)."""
+    verts[2s + 1] are its clipped end points (x_win, y_win, z_win, w_clip, colour). Clipped
+    as Mesa clips (_clip_segment_mesa)."""
     k = attrs.shape[1]
     m = segs.shape[0]
     ncomp = 4 + k
@@ -146,13 +166,13 @@ def feedback_lines(clip, attrs, ncol, segs, prov, ist, fst):
             if flat:
                 for c in range(ncol):
                     ends[e, 4 + c] = attrs[prov[s], c]
-        t0, t1 = _clip_segment_user(ends[0], ends[1], 1.0, 1.0, zmin, up)
-        if t0 > t1:
+        t0, t1 = _clip_segment_mesa(ends[0], ends[1], zmin, up)
+        if t0 + t1 >= 1.0:
             continue
         for c in range(ncomp):
             d = ends[1, c] - ends[0, c]
             cut[0, c] = ends[0, c] + t0 * d if t0 > 0.0 else ends[0, c]
-            cut[1, c] = ends[0, c] + t1 * d if t1 < 1.0 else ends[1, c]
+            cut[1, c] = ends[1, c] - t1 * d if t1 > 0.0 else ends[1, c]
         for e in range(2):
             _window_row(win, e, cut[e], fst, ncomp)
             _copy_out(verts, 2 * s + e, win[e], ncol, k)

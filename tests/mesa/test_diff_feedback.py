@@ -30,7 +30,7 @@ POINT, LINE, POLYGON, PASS, RESET = 0x0701, 0x0702, 0x0703, 0x0700, 0x0707
 SIZES = {0x0600: 2, 0x0601: 3, 0x0602: 7, 0x0603: 11, 0x0604: 12}   # values per vertex
 
 
-def mesa_feedback(scene, type, size):
+def mesa_feedback(scene, type, size, setup=None):
     from OpenGL import GL, arrays, osmesa
     from OpenGL.raw.GL.VERSION import GL_1_0 as raw
     from oracle import _mesa_namespace
@@ -38,6 +38,8 @@ def mesa_feedback(scene, type, size):
     buf = arrays.GLubyteArray.zeros((H, W, 4))
     assert osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, W, H)
     try:
+        if setup is not None:
+            setup(_mesa_namespace())     # in GL_RENDER mode (display lists, say)
         fb = (ctypes.c_float * size)()
         raw.glFeedbackBuffer(size, type, fb)
         raw.glRenderMode(GL.GL_FEEDBACK)
@@ -48,12 +50,14 @@ def mesa_feedback(scene, type, size):
         osmesa.OSMesaDestroyContext(ctx)
 
 
-def glemu_feedback(scene, type, size):
+def glemu_feedback(scene, type, size, setup=None):
     import glemu
     from glemu import context
     c = context.create_context(W, H, alpha_bits=8, depth_bits=24, stencil_bits=8)
     context.make_current(c)
     try:
+        if setup is not None:
+            setup(glemu)
         fb = glemu.glFeedbackBuffer(size, type)
         glemu.glRenderMode(glemu.GL_FEEDBACK)
         scene(glemu)
@@ -94,11 +98,11 @@ def assert_vertices_close(ours, mesa, type):
     np.testing.assert_allclose(ours[:, 2:], mesa[:, 2:], rtol=0, atol=1e-6)
 
 
-def run_both(scene, type=0x0603, size=4096):
+def run_both(scene, type=0x0603, size=4096, setup=None):
     from oracle import mesa_available
     if not mesa_available():
         pytest.skip("Mesa OSMesa (libosmesa6) and PyOpenGL are needed for reference runs")
-    return mesa_feedback(scene, type, size), glemu_feedback(scene, type, size)
+    return mesa_feedback(scene, type, size, setup), glemu_feedback(scene, type, size, setup)
 
 
 def compare_streams(scene, type=0x0603):
