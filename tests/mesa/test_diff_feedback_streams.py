@@ -133,13 +133,15 @@ def polygon_mode(g, front, back):
 
 
 # ---- fixed scenes ----------------------------------------------------------------------
+# glPolygonMode concerns polygons only: points and lines run in GL_FILL alone.
+PRIMITIVE_MODES = [(p, m) for p in PRIMITIVES for m in ("GL_FILL", "GL_LINE", "GL_POINT")
+                   if m == "GL_FILL" or p not in ("GL_POINTS", "GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP")]
+
+
 @requires_mesa
 @pytest.mark.parametrize("clip", list(CLIPS))
-@pytest.mark.parametrize("mode", ["GL_FILL", "GL_LINE", "GL_POINT"])
-@pytest.mark.parametrize("prim", list(PRIMITIVES))
+@pytest.mark.parametrize("prim,mode", PRIMITIVE_MODES)
 def test_primitive_clipped_equals_mesa(prim, mode, clip):
-    if mode != "GL_FILL" and prim in ("GL_POINTS", "GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP"):
-        pytest.skip("glPolygonMode concerns polygons only: the GL_FILL case covers this primitive")
     move, scale = CLIPS[clip]
 
     def scene(g):
