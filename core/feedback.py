@@ -415,13 +415,14 @@ def feedback_polygons_mesa(clip, attrs, ncol, tris, prov, flags, modes, need_det
             ex, ey, ez = win[i0, 0] - win[i2, 0], win[i0, 1] - win[i2, 1], win[i0, 2] - win[i2, 2]
             fx, fy, fz = win[i1, 0] - win[i2, 0], win[i1, 1] - win[i2, 1], win[i1, 2] - win[i2, 2]
             det = ex * fy - ey * fx             # > 0: counter-clockwise in GL's y-up window
-            # Facing. A zero-area triangle (Mesa 22, measured) is culled as a back face,
-            # takes the polygon mode of a clockwise one and keeps the front colour.
+            # Facing. A zero-area triangle (Mesa 22, measured) keeps the front colour; with
+            # culling on it is a back face (culled so, and in the back face's polygon mode),
+            # with culling off it takes the polygon mode of a clockwise triangle.
             front = (det > 0.0) == front_pos
+            if det == 0.0 and cull != C.CULL_NONE:
+                front = False
             if need_det:
-                culled_front = front and det != 0.0
-                if cull == C.CULL_ALL or (cull == C.CULL_FRONT and culled_front) or \
-                        (cull == C.CULL_BACK and not culled_front):
+                if cull == C.CULL_ALL or (cull == C.CULL_FRONT and front) or (cull == C.CULL_BACK and not front):
                     continue
             mode = modes[0] if front else modes[1]
             z0, z1, z2 = win[i0, 2], win[i1, 2], win[i2, 2]

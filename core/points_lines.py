@@ -191,6 +191,176 @@ def _line_planes(planes, pa, pb, wa, wb, ua, va, du, dv, tc, k):
         planes[0, 8 + 3 * a] = gy
 
 
+
+# ---- GL lines as llvmpipe draws them ---------------------------------------------------
+# llvmpipe (lp_setup_line.c try_setup_line) draws every non-antialiased line, wide or not,
+# as a parallelogram: the segment, its ends moved by up to half a pixel along the major
+# axis so that the diamond-exit rule decides whether each end pixel is drawn, widened by
+# round(width) along the minor axis; corners snapped to 1/256 pixel, then covered as a
+# triangle is (pixel centres strictly inside, or on a left or bottom edge). Its y axis runs
+# down: glemu's GL rows map to y_g = -y (any integer shift gives the same pixels). Where a
+# line's minor position is exactly between two pixel centres (a line on integer
+# coordinates, as the red book's lines.c draws them), this is what decides the rows.
+# Measured against llvmpipe: widths 1..10 and half-integers, integer, half and quarter
+# endpoints, sixteen directions, pixel for pixel.
+LP_FIXED_ONE = 256
+
+
+@njit(cache=True)
+def _iround(a):
+    """util_iround: to the nearest integer, halves away from zero."""
+    return np.int64(math.floor(a + 0.5)) if a >= 0.0 else -np.int64(math.floor(-a + 0.5))
+
+
+@njit(cache=True)
+def _sign(x):
+    return x >= 0.0
+
+
+@njit(cache=True)
+def llvmpipe_line_quad(x1, y1, x2, y2, width, q):
+    """The corners of llvmpipe's parallelogram for the line from (x1, y1) to (x2, y2)
+    (window coordinates with y down, as llvmpipe's) into q: q[0:4] x, q[4:8] y, fixed
+    point (1/256) in pixel-index space (pixel centres at integers). Returns False for a
+    line of zero length (llvmpipe drops it). Follows try_setup_line step by step."""
+    dx = x1 - x2
+    dy = y1 - y2
+    if dx * dx + dy * dy == 0.0:
+        return False
+    fw = _iround(max(1.0, width)) * LP_FIXED_ONE
+    x_off = y_off = x_off_end = y_off_end = 0.0
+    x1d = x1 - math.floor(x1) - 0.5
+    y1d = y1 - math.floor(y1) - 0.5
+    x2d = x2 - math.floor(x2) - 0.5
+    y2d = y2 - math.floor(y2) - 0.5
+    if abs(dx) >= abs(dy):
+        dydx = dy / dx
+        if y2d == -0.5 and dy < 0.0:
+            y2d = 0.5
+        # Diamond-exit tests of the start and end points.
+        if abs(x1d) + abs(y1d) < 0.5:
+            draw_start = True
+        elif _sign(x1d) == _sign(-dx):
+            draw_start = False
+        elif _sign(-y1d) != _sign(dy):
+            draw_start = True
+        else:
+            yi = (y1 - math.floor(y1)) + x1d * dydx
+            draw_start = 0.0 < yi < 1.0
+        if abs(x2d) + abs(y2d) < 0.5:
+            draw_end = False
+        elif _sign(x2d) != _sign(-dx):
+            draw_end = False
+        elif _sign(-y2d) == _sign(dy):
+            draw_end = True
+        else:
+            yi = (y2 - math.floor(y2)) + x2d * dydx
+            draw_end = 0.0 < yi < 1.0
+        will_start = _sign(-x1d) != _sign(dx)
+        will_end = _sign(x2d) == _sign(-dx) or x2d == 0.0
+        if dx < 0.0:
+            x1, y1, x2, y2 = x2, y2, x1, y1
+            if will_start != draw_start:
+                x_off_end = -x1d - 0.5
+                y_off_end = x_off_end * dydx
+            if will_end != draw_end:
+                x_off = -x2d - 0.5
+                y_off = x_off * dydx
+        else:
+            if will_start != draw_start:
+                x_off = -x1d + 0.5
+                y_off = x_off * dydx
+            if will_end != draw_end:
+                x_off_end = -x2d + 0.5
+                y_off_end = x_off_end * dydx
+        xa = _iround(LP_FIXED_ONE * (x1 + x_off - 0.5))
+        xb = _iround(LP_FIXED_ONE * (x2 + x_off_end - 0.5))
+        ya = _iround(LP_FIXED_ONE * (y1 + y_off - 0.5))
+        yb = _iround(LP_FIXED_ONE * (y2 + y_off_end - 0.5))
+        q[0], q[1], q[2], q[3] = xa, xb, xb, xa
+        q[4], q[5], q[6], q[7] = ya - fw // 2, yb - fw // 2, yb + fw // 2, ya + fw // 2
+    else:
+        dxdy = dx / dy
+        if x2d == -0.5 and dx < 0.0:
+            x2d = 0.5
+        if abs(x1d) + abs(y1d) < 0.5:
+            draw_start = True
+        elif _sign(-y1d) == _sign(dy):
+            draw_start = False
+        elif _sign(x1d) != _sign(-dx):
+            draw_start = True
+        else:
+            xi = (x1 - math.floor(x1)) + y1d * dxdy
+            draw_start = 0.0 < xi < 1.0
+        if abs(x2d) + abs(y2d) < 0.5:
+            draw_end = False
+        elif _sign(-y2d) != _sign(dy):
+            draw_end = False
+        elif _sign(x2d) == _sign(-dx):
+            draw_end = True
+        else:
+            xi = (x2 - math.floor(x2)) + y2d * dxdy
+            draw_end = 0.0 <= xi < 1.0
+        will_start = _sign(y1d) == _sign(dy)
+        will_end = _sign(-y2d) == _sign(dy) or y2d == 0.0
+        if dy > 0.0:
+            x1, y1, x2, y2 = x2, y2, x1, y1
+            if will_start != draw_start:
+                y_off_end = -y1d + 0.5
+                x_off_end = y_off_end * dxdy
+            if will_end != draw_end:
+                y_off = -y2d + 0.5
+                x_off = y_off * dxdy
+        else:
+            if will_start != draw_start:
+                y_off = -y1d - 0.5
+                x_off = y_off * dxdy
+            if will_end != draw_end:
+                y_off_end = -y2d - 0.5
+                x_off_end = y_off_end * dxdy
+        xa = _iround(LP_FIXED_ONE * (x1 + x_off - 0.5))
+        xb = _iround(LP_FIXED_ONE * (x2 + x_off_end - 0.5))
+        ya = _iround(LP_FIXED_ONE * (y1 + y_off - 0.5))
+        yb = _iround(LP_FIXED_ONE * (y2 + y_off_end - 0.5))
+        q[0], q[1], q[2], q[3] = xa - fw // 2, xb - fw // 2, xb + fw // 2, xa + fw // 2
+        q[4], q[5], q[6], q[7] = ya, yb, yb, ya
+    return True
+
+
+@njit(cache=True)
+def _stipple_run(c0, i, nint, pattern, factor):
+    """The first run of "on" stipple counts at or after whole pixel i of a segment whose
+    first count is c0: (start, end) pixels, or (-1, -1) when none is left. Count c is on
+    where bit floor(c / factor) mod 16 of the pattern is 1."""
+    while i < nint and (pattern >> (((c0 + i) // factor) & 15)) & 1 == 0:
+        i += 1
+    if i >= nint:
+        return np.int64(-1), np.int64(-1)
+    r0 = i
+    while i < nint and (pattern >> (((c0 + i) // factor) & 15)) & 1 != 0:
+        i += 1
+    return np.int64(r0), np.int64(i)
+
+
+@njit(cache=True)
+def llvmpipe_quad_covers(q, px, py):
+    """Whether pixel (px, py) (llvmpipe's y-down pixel indices) is covered by quad q: its
+    centre inside all four edges, one on an edge counting where llvmpipe's bottom-left
+    fill convention (GL's) puts the edge's +1."""
+    X = np.int64(px) * LP_FIXED_ONE
+    Y = np.int64(py) * LP_FIXED_ONE
+    for i in range(4):
+        j = (i + 1) & 3
+        dcdx = q[4 + i] - q[4 + j]
+        dcdy = q[i] - q[j]
+        c = dcdx * q[i] - dcdy * q[4 + i]
+        if dcdx < 0 or (dcdx == 0 and dcdy < 0):
+            c += 1
+        if c + dcdy * Y - dcdx * X <= 0:
+            return False
+    return True
+
+
 @njit(cache=True)
 def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, restarts):
     """restarts: per segment, nonzero where the line stipple counter starts again (a new
@@ -221,6 +391,16 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
     spattern = ist[S.I_LINE_STIPPLE_PATTERN]
     counter = np.int64(0)
     zero, is_back = _call_constants()
+    # GL's lines (I_TIE_HIGH: GL's conventions) are llvmpipe's parallelograms, clipped
+    # against the view volume's x and y as gallium's draw module clips them (not a guard
+    # band: the end a window edge cuts is an end, a wide line's side beyond it is lost, and
+    # the stipple counts from it); D3D's keep the guard band and diamond-exit columns below.
+    quad_lines = tie_high
+    if quad_lines:
+        gx, gy = 1.0, 1.0
+    quad = np.zeros(8, np.int64)
+    lwidth = fst[S.F_LINE_WIDTH]
+    lwidth_fixed = float(_iround(max(1.0, lwidth)) * LP_FIXED_ONE)
     for s in range(segs.shape[0]):
         ia = segs[s, 0]
         ib = segs[s, 1]
@@ -291,6 +471,56 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
                 col[a] = attrs[prov[s], a]
         if tex is not None and shade_tex and ist[S.I_TEXTURE] != 0:
             _line_planes(planes, pa, pb, wa, wb, ua, va_, du, dv, ist[S.I_TEX_COL], k)
+        if quad_lines:
+            # GL: llvmpipe's parallelograms (llvmpipe_line_quad), one per run of the
+            # stipple's "on" pixels (gallium draw_pipe_stipple.c: whole pixels of major
+            # extent from the first vertex, each run drawn as a line of its own).
+            length = abs(d)
+            nint = np.int64(math.ceil(length))
+            run = np.int64(0)
+            while True:
+                if stipple:
+                    r0, r1 = _stipple_run(c0, run, nint, spattern, sfactor)
+                    if r0 < 0:
+                        break
+                    run = r1
+                    f0, f1 = r0 / length, (r1 / length if r1 < nint else 1.0)
+                else:
+                    f0, f1 = 0.0, 1.0
+                sx1, sy1 = xa + f0 * (xb - xa), ya + f0 * (yb - ya)
+                sx2, sy2 = xa + f1 * (xb - xa), ya + f1 * (yb - ya)
+                if llvmpipe_line_quad(sx1, -sy1, sx2, -sy2, lwidth, quad):
+                    # Major pixels within the quad's extent, minor ones within its two long
+                    # edges there (one pixel of margin), each tested exactly.
+                    o = 0 if x_major else 4
+                    mlo, mhi = min(quad[o], quad[o + 1]), max(quad[o], quad[o + 1])
+                    for gm in range(-((-mlo) // LP_FIXED_ONE), mhi // LP_FIXED_ONE + 1):
+                        span = quad[o + 1] - quad[o]
+                        f = (gm * LP_FIXED_ONE - quad[o]) / span if span != 0 else 0.0
+                        lo = quad[4 - o] + f * (quad[5 - o] - quad[4 - o])
+                        for gn in range(int(math.floor(lo / LP_FIXED_ONE)) - 1,
+                                        int(math.ceil((lo + lwidth_fixed) / LP_FIXED_ONE)) + 2):
+                            qx, qy = (gm, gn) if x_major else (gn, gm)
+                            if not llvmpipe_quad_covers(quad, qx, qy):
+                                continue
+                            i, j = qx, -1 - qy
+                            if i < rx0 or i >= rx1 or j < ry0 or j >= ry1:
+                                continue
+                            t = ((i if x_major else j) - start) / d
+                            zq = _quantise_depth(za + t * (zb - za), ist, fst)
+                            if nflat < k:
+                                iw = wa + t * (wb - wa)
+                                for a in range(nflat, k):
+                                    col[a] = (pa[4 + a] * wa + t * (pb[4 + a] * wb - pa[4 + a] * wa)) / iw
+                            r, g, b, al = col[0], col[1], col[2], col[3]
+                            if tex is not None and shade_tex:
+                                r, g, b, al = texture_fog_fragment(i, j, planes, zero, col, col[0], col[1],
+                                                                   col[2], col[3], ist, fst, tex, tex_levels,
+                                                                   tex_out, tex_tmp)
+                            shade_fragment(i, j, zq, r, g, b, al, is_back, ist, fst, color, ds)
+                if not stipple:
+                    break
+            continue
         for q in range(m1 - m0 + 1):
             # In the direction of travel: the stipple counter runs from the first vertex.
             m = m0 + q if d > 0 else m1 - q

@@ -203,6 +203,7 @@ def _two_sided(g, extra=None):
 
 
 STATES["two_sided"] = _two_sided
+STATES["cull_front_line_front_point_back"] = lambda g: (STATES["cull_front"](g), STATES["line_front_point_back"](g))
 STATES["two_sided_lines"] = lambda g: (_two_sided(g), polygon_mode(g, "GL_LINE", "GL_FILL"))
 
 
@@ -273,11 +274,12 @@ def test_vertex_arrays_equal_mesa(mode):
 
 
 @requires_mesa
-@pytest.mark.parametrize("state", [None, "cull_back", "cull_front", "two_sided", "line_front_point_back"])
+@pytest.mark.parametrize("state", [None, "cull_back", "cull_front", "two_sided", "line_front_point_back",
+                                   "cull_front_line_front_point_back"])
 def test_degenerate_triangles_equal_mesa(state):
-    """Zero-area triangles (a repeated vertex, three collinear ones): Mesa emits them, culls
-    them as back faces, draws them in the clockwise face's polygon mode with the front
-    colour."""
+    """Zero-area triangles (a repeated vertex, three collinear ones): Mesa emits them with
+    the front colour; with culling on they are back faces (culled so, drawn in the back
+    face's polygon mode), with culling off they take a clockwise face's polygon mode."""
     tris = [(-0.5, -0.5, 0), (0.5, 0.5, 0.25), (0.5, 0.5, 0.25), (-0.5, -0.5, 0), (0.5, -0.5, 0), (0.5, 0.5, 0),
             (-0.5, -0.5, 0), (0.5, 0.5, 0.25), (0, 0, 0.5)]
 
