@@ -198,7 +198,7 @@ def _line_planes(planes, pa, pb, wa, wb, ua, va, du, dv, tc, k):
 # axis so that the diamond-exit rule decides whether each end pixel is drawn, widened by
 # round(width) along the minor axis; corners snapped to 1/256 pixel, then covered as a
 # triangle is (pixel centres strictly inside, or on a left or bottom edge). Its y axis runs
-# down: glemu's GL rows map to y_g = -y (any integer shift gives the same pixels). Where a
+# down: glemu's GL rows map to y_g = height - y, row j to row height - 1 - j. Where a
 # line's minor position is exactly between two pixel centres (a line on integer
 # coordinates, as the red book's lines.c draws them), this is what decides the rows.
 # Measured against llvmpipe: widths 1..10 and half-integers, integer, half and quarter
@@ -214,7 +214,7 @@ def _iround(a):
 
 @njit(cache=True)
 def _sign(x):
-    return x >= 0.0
+    return x >= 0
 
 
 @njit(cache=True)
@@ -222,109 +222,136 @@ def llvmpipe_line_quad(x1, y1, x2, y2, width, q):
     """The corners of llvmpipe's parallelogram for the line from (x1, y1) to (x2, y2)
     (window coordinates with y down, as llvmpipe's) into q: q[0:4] x, q[4:8] y, fixed
     point (1/256) in pixel-index space (pixel centres at integers). Returns False for a
-    line of zero length (llvmpipe drops it). Follows try_setup_line step by step."""
+    line of zero length (llvmpipe drops it). Follows try_setup_line step by step (in
+    float64: llvmpipe's float32 is exact on the 1/256 grid, and elsewhere its roundings
+    come from a vertex transform glemu does not repeat)."""
+    half, zero, one, fone = 0.5, 0.0, 1.0, float(LP_FIXED_ONE)
     dx = x1 - x2
     dy = y1 - y2
-    if dx * dx + dy * dy == 0.0:
+    if dx * dx + dy * dy == zero:
         return False
     fw = _iround(max(1.0, width)) * LP_FIXED_ONE
-    x_off = y_off = x_off_end = y_off_end = 0.0
-    x1d = x1 - math.floor(x1) - 0.5
-    y1d = y1 - math.floor(y1) - 0.5
-    x2d = x2 - math.floor(x2) - 0.5
-    y2d = y2 - math.floor(y2) - 0.5
+    x_off = y_off = x_off_end = y_off_end = zero
+    x1d = x1 - np.floor(x1) - half
+    y1d = y1 - np.floor(y1) - half
+    x2d = x2 - np.floor(x2) - half
+    y2d = y2 - np.floor(y2) - half
     if abs(dx) >= abs(dy):
         dydx = dy / dx
-        if y2d == -0.5 and dy < 0.0:
-            y2d = 0.5
+        if y2d == -half and dy < zero:
+            y2d = half
         # Diamond-exit tests of the start and end points.
-        if abs(x1d) + abs(y1d) < 0.5:
+        if abs(x1d) + abs(y1d) < half:
             draw_start = True
         elif _sign(x1d) == _sign(-dx):
             draw_start = False
         elif _sign(-y1d) != _sign(dy):
             draw_start = True
         else:
-            yi = (y1 - math.floor(y1)) + x1d * dydx
-            draw_start = 0.0 < yi < 1.0
-        if abs(x2d) + abs(y2d) < 0.5:
+            yi = (y1 - np.floor(y1)) + x1d * dydx
+            draw_start = zero < yi < one
+        if abs(x2d) + abs(y2d) < half:
             draw_end = False
         elif _sign(x2d) != _sign(-dx):
             draw_end = False
         elif _sign(-y2d) == _sign(dy):
             draw_end = True
         else:
-            yi = (y2 - math.floor(y2)) + x2d * dydx
-            draw_end = 0.0 < yi < 1.0
+            yi = (y2 - np.floor(y2)) + x2d * dydx
+            draw_end = zero < yi < one
         will_start = _sign(-x1d) != _sign(dx)
-        will_end = _sign(x2d) == _sign(-dx) or x2d == 0.0
-        if dx < 0.0:
+        will_end = _sign(x2d) == _sign(-dx) or x2d == zero
+        if dx < zero:
             x1, y1, x2, y2 = x2, y2, x1, y1
             if will_start != draw_start:
-                x_off_end = -x1d - 0.5
+                x_off_end = -x1d - half
                 y_off_end = x_off_end * dydx
             if will_end != draw_end:
-                x_off = -x2d - 0.5
+                x_off = -x2d - half
                 y_off = x_off * dydx
         else:
             if will_start != draw_start:
-                x_off = -x1d + 0.5
+                x_off = -x1d + half
                 y_off = x_off * dydx
             if will_end != draw_end:
-                x_off_end = -x2d + 0.5
+                x_off_end = -x2d + half
                 y_off_end = x_off_end * dydx
-        xa = _iround(LP_FIXED_ONE * (x1 + x_off - 0.5))
-        xb = _iround(LP_FIXED_ONE * (x2 + x_off_end - 0.5))
-        ya = _iround(LP_FIXED_ONE * (y1 + y_off - 0.5))
-        yb = _iround(LP_FIXED_ONE * (y2 + y_off_end - 0.5))
+        xa = _iround(fone * (x1 + x_off - half))
+        xb = _iround(fone * (x2 + x_off_end - half))
+        ya = _iround(fone * (y1 + y_off - half))
+        yb = _iround(fone * (y2 + y_off_end - half))
         q[0], q[1], q[2], q[3] = xa, xb, xb, xa
         q[4], q[5], q[6], q[7] = ya - fw // 2, yb - fw // 2, yb + fw // 2, ya + fw // 2
     else:
         dxdy = dx / dy
-        if x2d == -0.5 and dx < 0.0:
-            x2d = 0.5
-        if abs(x1d) + abs(y1d) < 0.5:
+        if x2d == -half and dx < zero:
+            x2d = half
+        if abs(x1d) + abs(y1d) < half:
             draw_start = True
         elif _sign(-y1d) == _sign(dy):
             draw_start = False
         elif _sign(x1d) != _sign(-dx):
             draw_start = True
         else:
-            xi = (x1 - math.floor(x1)) + y1d * dxdy
-            draw_start = 0.0 < xi < 1.0
-        if abs(x2d) + abs(y2d) < 0.5:
+            xi = (x1 - np.floor(x1)) + y1d * dxdy
+            draw_start = zero < xi < one
+        if abs(x2d) + abs(y2d) < half:
             draw_end = False
         elif _sign(-y2d) != _sign(dy):
             draw_end = False
         elif _sign(x2d) == _sign(-dx):
             draw_end = True
         else:
-            xi = (x2 - math.floor(x2)) + y2d * dxdy
-            draw_end = 0.0 <= xi < 1.0
+            xi = (x2 - np.floor(x2)) + y2d * dxdy
+            draw_end = zero <= xi < one
         will_start = _sign(y1d) == _sign(dy)
-        will_end = _sign(-y2d) == _sign(dy) or y2d == 0.0
-        if dy > 0.0:
+        will_end = _sign(-y2d) == _sign(dy) or y2d == zero
+        if dy > zero:
             x1, y1, x2, y2 = x2, y2, x1, y1
             if will_start != draw_start:
-                y_off_end = -y1d + 0.5
+                y_off_end = -y1d + half
                 x_off_end = y_off_end * dxdy
             if will_end != draw_end:
-                y_off = -y2d + 0.5
+                y_off = -y2d + half
                 x_off = y_off * dxdy
         else:
             if will_start != draw_start:
-                y_off = -y1d - 0.5
+                y_off = -y1d - half
                 x_off = y_off * dxdy
             if will_end != draw_end:
-                y_off_end = -y2d - 0.5
+                y_off_end = -y2d - half
                 x_off_end = y_off_end * dxdy
-        xa = _iround(LP_FIXED_ONE * (x1 + x_off - 0.5))
-        xb = _iround(LP_FIXED_ONE * (x2 + x_off_end - 0.5))
-        ya = _iround(LP_FIXED_ONE * (y1 + y_off - 0.5))
-        yb = _iround(LP_FIXED_ONE * (y2 + y_off_end - 0.5))
+        xa = _iround(fone * (x1 + x_off - half))
+        xb = _iround(fone * (x2 + x_off_end - half))
+        ya = _iround(fone * (y1 + y_off - half))
+        yb = _iround(fone * (y2 + y_off_end - half))
         q[0], q[1], q[2], q[3] = xa - fw // 2, xb - fw // 2, xb + fw // 2, xa + fw // 2
         q[4], q[5], q[6], q[7] = ya, yb, yb, ya
     return True
+
+
+@njit(cache=True)
+def _llvmpipe_window(v, fst, fb_h):
+    """Window position of clip-space vertex v as llvmpipe has it: rows top first (y_g =
+    fb_h - y), in the draw module's order, (x * (1/w)) * scale + translate."""
+    oow = 1.0 / v[3]
+    hw = fst[S.F_VP_W] * 0.5
+    hh = fst[S.F_VP_H] * 0.5 * fst[S.F_Y_SIGN]
+    x = (v[0] * oow) * hw + (fst[S.F_VP_X] + hw)
+    y = (v[1] * oow) * -hh + (fb_h - (fst[S.F_VP_Y] + hh))
+    return x, y
+
+
+@njit(cache=True)
+def _on_subpixel_grid(xa, ya, xb, yb):
+    """Whether both ends lie on the 1/256 grid. There llvmpipe's float32 arithmetic is
+    exact and llvmpipe_line_quad reproduces it; a thin line with other ends (decimals
+    such as 12.3) keeps the diamond-exit columns below, which agree with llvmpipe except
+    where an end lies exactly on a diamond's edge (|dx| + |dy| = 1/2 in decimals): there
+    llvmpipe's answer hangs on the rounding of its float32 vertex transform, which glemu
+    does not repeat, and the columns' rule has matched it in the scenes measured."""
+    return (xa * LP_FIXED_ONE == math.floor(xa * LP_FIXED_ONE) and ya * LP_FIXED_ONE == math.floor(ya * LP_FIXED_ONE)
+            and xb * LP_FIXED_ONE == math.floor(xb * LP_FIXED_ONE) and yb * LP_FIXED_ONE == math.floor(yb * LP_FIXED_ONE))
 
 
 @njit(cache=True)
@@ -391,7 +418,8 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
     spattern = ist[S.I_LINE_STIPPLE_PATTERN]
     counter = np.int64(0)
     zero, is_back = _call_constants()
-    # GL's lines (I_TIE_HIGH: GL's conventions) are llvmpipe's parallelograms, clipped
+    # GL's lines (I_TIE_HIGH: GL's conventions) are llvmpipe's parallelograms (wide ones,
+    # and thin ones with ends on the 1/256 grid: _on_subpixel_grid), clipped
     # against the view volume's x and y as gallium's draw module clips them (not a guard
     # band: the end a window edge cuts is an end, a wide line's side beyond it is lost, and
     # the stipple counts from it); D3D's keep the guard band and diamond-exit columns below.
@@ -401,6 +429,8 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
     quad = np.zeros(8, np.int64)
     lwidth = fst[S.F_LINE_WIDTH]
     lwidth_fixed = float(_iround(max(1.0, lwidth)) * LP_FIXED_ONE)
+    # llvmpipe's rows run top first (_llvmpipe_window).
+    fb_h = np.int64(max(color.shape[0], ds.shape[0]))
     for s in range(segs.shape[0]):
         ia = segs[s, 0]
         ib = segs[s, 1]
@@ -471,7 +501,9 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
                 col[a] = attrs[prov[s], a]
         if tex is not None and shade_tex and ist[S.I_TEXTURE] != 0:
             _line_planes(planes, pa, pb, wa, wb, ua, va_, du, dv, ist[S.I_TEX_COL], k)
-        if quad_lines:
+        if quad_lines and (width > 1 or _on_subpixel_grid(xa, ya, xb, yb)):
+            lxa, lya = _llvmpipe_window(pa, fst, fb_h)
+            lxb, lyb = _llvmpipe_window(pb, fst, fb_h)
             # GL: llvmpipe's parallelograms (llvmpipe_line_quad), one per run of the
             # stipple's "on" pixels (gallium draw_pipe_stipple.c: whole pixels of major
             # extent from the first vertex, each run drawn as a line of its own).
@@ -487,9 +519,10 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
                     f0, f1 = r0 / length, (r1 / length if r1 < nint else 1.0)
                 else:
                     f0, f1 = 0.0, 1.0
-                sx1, sy1 = xa + f0 * (xb - xa), ya + f0 * (yb - ya)
-                sx2, sy2 = xa + f1 * (xb - xa), ya + f1 * (yb - ya)
-                if llvmpipe_line_quad(sx1, -sy1, sx2, -sy2, lwidth, quad):
+                # The run's ends as gallium's stipple stage interpolates them.
+                sx1, sy1 = lxa + f0 * (lxb - lxa), lya + f0 * (lyb - lya)
+                sx2, sy2 = lxa + f1 * (lxb - lxa), lya + f1 * (lyb - lya)
+                if llvmpipe_line_quad(sx1, sy1, sx2, sy2, lwidth, quad):
                     # Major pixels within the quad's extent, minor ones within its two long
                     # edges there (one pixel of margin), each tested exactly.
                     o = 0 if x_major else 4
@@ -503,7 +536,7 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
                             qx, qy = (gm, gn) if x_major else (gn, gm)
                             if not llvmpipe_quad_covers(quad, qx, qy):
                                 continue
-                            i, j = qx, -1 - qy
+                            i, j = qx, fb_h - 1 - qy
                             if i < rx0 or i >= rx1 or j < ry0 or j >= ry1:
                                 continue
                             t = ((i if x_major else j) - start) / d
