@@ -343,15 +343,27 @@ def _llvmpipe_window(v, fst, fb_h):
 
 
 @njit(cache=True)
+def _near_grid(v):
+    """v within float rounding (1e-6 pixel) of the 1/256 grid."""
+    return abs(v * LP_FIXED_ONE - np.rint(v * LP_FIXED_ONE)) < 1e-6 * LP_FIXED_ONE
+
+
+@njit(cache=True)
 def _on_subpixel_grid(xa, ya, xb, yb):
-    """Whether both ends lie on the 1/256 grid. There llvmpipe's float32 arithmetic is
-    exact and llvmpipe_line_quad reproduces it; a thin line with other ends (decimals
-    such as 12.3) keeps the diamond-exit columns below, which agree with llvmpipe except
-    where an end lies exactly on a diamond's edge (|dx| + |dy| = 1/2 in decimals): there
-    llvmpipe's answer hangs on the rounding of its float32 vertex transform, which glemu
-    does not repeat, and the columns' rule has matched it in the scenes measured."""
-    return (xa * LP_FIXED_ONE == math.floor(xa * LP_FIXED_ONE) and ya * LP_FIXED_ONE == math.floor(ya * LP_FIXED_ONE)
-            and xb * LP_FIXED_ONE == math.floor(xb * LP_FIXED_ONE) and yb * LP_FIXED_ONE == math.floor(yb * LP_FIXED_ONE))
+    """Whether both ends lie on the 1/256 grid (up to the rounding of glemu's float64
+    transform: gluOrtho2D(0, 400, 0, 150) puts y = 50 at 50.00000000000001). There
+    llvmpipe's float32 arithmetic is exact and llvmpipe_line_quad reproduces it; a thin
+    line with other ends (decimals such as 12.3) keeps the diamond-exit columns below,
+    which agree with llvmpipe except where an end lies exactly on a diamond's edge
+    (|dx| + |dy| = 1/2 in decimals): there llvmpipe's answer hangs on the rounding of its
+    float32 vertex transform, which glemu does not repeat, and the columns' rule has
+    matched it in the scenes measured."""
+    return _near_grid(xa) and _near_grid(ya) and _near_grid(xb) and _near_grid(yb)
+
+
+@njit(cache=True)
+def _snap_near_grid(v):
+    return np.rint(v * LP_FIXED_ONE) / LP_FIXED_ONE if _near_grid(v) else v
 
 
 @njit(cache=True)
@@ -504,6 +516,7 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
         if quad_lines and (width > 1 or _on_subpixel_grid(xa, ya, xb, yb)):
             lxa, lya = _llvmpipe_window(pa, fst, fb_h)
             lxb, lyb = _llvmpipe_window(pb, fst, fb_h)
+            lxa, lya, lxb, lyb = _snap_near_grid(lxa), _snap_near_grid(lya), _snap_near_grid(lxb), _snap_near_grid(lyb)
             # GL: llvmpipe's parallelograms (llvmpipe_line_quad), one per run of the
             # stipple's "on" pixels (gallium draw_pipe_stipple.c: whole pixels of major
             # extent from the first vertex, each run drawn as a line of its own).
