@@ -108,7 +108,9 @@ def test_gl_nonfinite_vertex_drops_its_triangle(profile, bad, coord, feature):
         assert upper.sum() == 0, f"{int(upper.sum())} pixels drawn by a triangle with a {bad} vertex"
     # The control triangle, in the same batch: its pixels exactly (its outline in line mode).
     if feature == "polygon_line":
-        assert s[control_mask()].sum() > 40 and s[2:21, 2:27].sum() == s[: H // 2, : W // 2].sum()
+        # The outline's edges on x = 2 and y = 2 lie on pixel edges: llvmpipe's line rule
+        # (core/points_lines.py) draws them in the column and row below, 1.
+        assert s[1:21, 1:27].sum() > 40 and s[1:21, 1:27].sum() == s[: H // 2, : W // 2].sum()
     elif feature != "clip_plane":
         assert (s[:H // 2, :W // 2] == control_mask()[:H // 2, :W // 2]).all()
     col = color(c)

@@ -76,8 +76,9 @@ def test_points_and_lines_outside_near_and_far():
     glVertex3f(10.0, -5.0, -20.0)
     glEnd()
     s = read_stencil()
-    # The point at the window centre; the line at eye depth 20 spans ndc x -0.5..0.5, y -0.25.
-    assert s.sum() == 1 + 8 and s[8, 8] == 1 and (s[6, 4:12] == 1).all()
+    # The point at the window centre; the line at eye depth 20 spans ndc x -0.5..0.5, y -0.25:
+    # window y = 6, a pixel edge, where llvmpipe's line rule takes the row below (row 5).
+    assert s.sum() == 1 + 8 and s[8, 8] == 1 and (s[5, 4:12] == 1).all()
 
 
 def test_triangle_crossing_the_eye_plane_is_cut_at_w_zero():

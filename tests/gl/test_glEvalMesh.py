@@ -77,7 +77,7 @@ def test_mesh1_points_and_lines():
     assert [r[0] for r in recs] == [GL_POINT_TOKEN] * 3
     assert [xy(r[1])[0] for r in recs] == [-0.25, 0.0, 0.25]
     recs = feedback(lambda: glEvalMesh1(GL_LINE, 0, 4))
-    assert len(recs) == 4 and recs[0][0] == GL_LINE_RESET_TOKEN
+    assert len(recs) == 4 and recs[0][0] == GL_LINE_TOKEN     # as Mesa writes lines (glemu/feedback.py)
     assert [(xy(r[1])[0], xy(r[2])[0]) for r in recs] == [(-0.5, -0.25), (-0.25, 0), (0, 0.25), (0.25, 0.5)]
 
 
@@ -93,7 +93,7 @@ def test_mesh2_lines_rows_then_columns():
     segs = [(xy(r[1]), xy(r[2])) for r in recs]
     assert segs == [((-0.5, -0.5), (0.5, -0.5)), ((-0.5, 0.5), (0.5, 0.5)),
                     ((-0.5, -0.5), (-0.5, 0.5)), ((0.5, -0.5), (0.5, 0.5))]
-    assert all(r[0] == GL_LINE_RESET_TOKEN for r in recs)     # each its own strip
+    assert all(r[0] == GL_LINE_TOKEN for r in recs)     # Mesa writes no reset for strips
 
 
 def test_mesh2_fill_covers_the_grid():
