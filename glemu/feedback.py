@@ -24,7 +24,6 @@ import ctypes
 import numpy as np
 
 from core import feedback as F
-from core import state as S
 
 from . import enums as E
 from ._call import Fail, check_enum, gl_call

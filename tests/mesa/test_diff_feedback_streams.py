@@ -73,7 +73,8 @@ def describe(recs, limit=12):
 
 def compare(scene, type=0x0603, colours=True, size=16384, allow_empty=False, setup=None, ztol=None):
     """ztol: the window depth's tolerance where it differs from assert_vertices_close's
-    (a polygon offset: Mesa's float32 slopes are good to a few 1e-7 of the depth only)."""
+    (a polygon offset: Mesa computes the slopes in float32, which a steep triangle
+    magnifies to some 1e-5 of the depth)."""
     (nm, vm), (ng, vg) = run_both(scene, type, size=size, setup=setup)
     assert nm > 0 or allow_empty, "Mesa gave no feedback: the scene is wrong"
     rm, rg = records(vm, nm, type), records(vg, ng, type)
@@ -336,12 +337,20 @@ def softpipe_scene(g):
 
 
 # ---- random scenes ---------------------------------------------------------------------
-# Vertices on a grid of 1/8 (within +-1.5: the view volume's faces cut many primitives),
-# colours from a few values: window positions and areas are then exact in float32 and
-# float64 alike, so Mesa and glemu agree on every facing and on which triangles have no
-# area, and differ only by the rounding of the cut points.
-coord = st.integers(-12, 12).map(lambda k: k / 8)
-vertex = st.tuples(coord, coord, coord)
+# Vertices near a grid of 1/8 (within +-1.6: the view volume's faces cut many
+# primitives), each moved off it by a small smooth function of its position: repeated
+# vertices stay repeated (zero-area triangles, exactly so on both sides), while three
+# vertices or cut points are collinear only by accident. A triangle that clipping leaves
+# with nearly no area has a facing that float32 and float64 rounding decide differently,
+# which the grid alone would produce often (cut points on one line through grid points).
+def _off_grid(k):
+    x, y, z = (c / 8 for c in k)
+    j = 0.01 * np.sin(7.1 * x + 3.3 * y + 5.7 * z + 0.4)
+    return (x + j, y - 0.7 * j, z + 0.3 * j)
+
+
+coord = st.integers(-12, 12)
+vertex = st.tuples(coord, coord, coord).map(_off_grid)
 primitive = st.tuples(st.sampled_from(sorted(PRIMITIVES)), st.lists(vertex, min_size=1, max_size=9))
 scene_state = st.fixed_dictionaries({
     "front": st.sampled_from(["GL_FILL", "GL_LINE", "GL_POINT"]),
@@ -374,4 +383,4 @@ def test_random_scenes_equal_mesa(state, prims, type):
         for mode, verts in prims:
             draw(g, mode, verts)
         g.glPassThrough(1.0)
-    compare(scene, type, allow_empty=True, ztol=None if state["offset"] is None else 1e-5)
+    compare(scene, type, allow_empty=True, ztol=None if state["offset"] is None else 1e-4)

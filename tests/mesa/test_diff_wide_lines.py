@@ -13,7 +13,6 @@ The window is 64x64 with glOrtho(0, 64, 0, 64): llvmpipe's float32 transform ret
 these coordinates exactly (tests/mesa/test_diff_primitives.py explains why 64x48 does
 not for every decimal).
 """
-import numpy as np
 import pytest
 
 from diffutil import compare, ortho_window
