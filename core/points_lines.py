@@ -191,6 +191,215 @@ def _line_planes(planes, pa, pb, wa, wb, ua, va, du, dv, tc, k):
         planes[0, 8 + 3 * a] = gy
 
 
+
+# ---- GL lines as llvmpipe draws them ---------------------------------------------------
+# llvmpipe (lp_setup_line.c try_setup_line) draws every non-antialiased line, wide or not,
+# as a parallelogram: the segment, its ends moved by up to half a pixel along the major
+# axis so that the diamond-exit rule decides whether each end pixel is drawn, widened by
+# round(width) along the minor axis; corners snapped to 1/256 pixel, then covered as a
+# triangle is (pixel centres strictly inside, or on a left or bottom edge). Its y axis runs
+# down: glemu's GL rows map to y_g = height - y, row j to row height - 1 - j. Where a
+# line's minor position is exactly between two pixel centres (a line on integer
+# coordinates, as the red book's lines.c draws them), this is what decides the rows.
+# Measured against llvmpipe: widths 1..10 and half-integers, integer, half and quarter
+# endpoints, sixteen directions, pixel for pixel.
+LP_FIXED_ONE = 256
+
+
+@njit(cache=True)
+def _iround(a):
+    """util_iround: to the nearest integer, halves away from zero."""
+    return np.int64(math.floor(a + 0.5)) if a >= 0.0 else -np.int64(math.floor(-a + 0.5))
+
+
+@njit(cache=True)
+def _sign(x):
+    return x >= 0
+
+
+@njit(cache=True)
+def llvmpipe_line_quad(x1, y1, x2, y2, width, q):
+    """The corners of llvmpipe's parallelogram for the line from (x1, y1) to (x2, y2)
+    (window coordinates with y down, as llvmpipe's) into q: q[0:4] x, q[4:8] y, fixed
+    point (1/256) in pixel-index space (pixel centres at integers). Returns False for a
+    line of zero length (llvmpipe drops it). Follows try_setup_line step by step (in
+    float64: llvmpipe's float32 is exact on the 1/256 grid, and elsewhere its roundings
+    come from a vertex transform glemu does not repeat)."""
+    half, zero, one, fone = 0.5, 0.0, 1.0, float(LP_FIXED_ONE)
+    dx = x1 - x2
+    dy = y1 - y2
+    if dx * dx + dy * dy == zero:
+        return False
+    fw = _iround(max(1.0, width)) * LP_FIXED_ONE
+    x_off = y_off = x_off_end = y_off_end = zero
+    x1d = x1 - np.floor(x1) - half
+    y1d = y1 - np.floor(y1) - half
+    x2d = x2 - np.floor(x2) - half
+    y2d = y2 - np.floor(y2) - half
+    if abs(dx) >= abs(dy):
+        dydx = dy / dx
+        if y2d == -half and dy < zero:
+            y2d = half
+        # Diamond-exit tests of the start and end points.
+        if abs(x1d) + abs(y1d) < half:
+            draw_start = True
+        elif _sign(x1d) == _sign(-dx):
+            draw_start = False
+        elif _sign(-y1d) != _sign(dy):
+            draw_start = True
+        else:
+            yi = (y1 - np.floor(y1)) + x1d * dydx
+            draw_start = zero < yi < one
+        if abs(x2d) + abs(y2d) < half:
+            draw_end = False
+        elif _sign(x2d) != _sign(-dx):
+            draw_end = False
+        elif _sign(-y2d) == _sign(dy):
+            draw_end = True
+        else:
+            yi = (y2 - np.floor(y2)) + x2d * dydx
+            draw_end = zero < yi < one
+        will_start = _sign(-x1d) != _sign(dx)
+        will_end = _sign(x2d) == _sign(-dx) or x2d == zero
+        if dx < zero:
+            x1, y1, x2, y2 = x2, y2, x1, y1
+            if will_start != draw_start:
+                x_off_end = -x1d - half
+                y_off_end = x_off_end * dydx
+            if will_end != draw_end:
+                x_off = -x2d - half
+                y_off = x_off * dydx
+        else:
+            if will_start != draw_start:
+                x_off = -x1d + half
+                y_off = x_off * dydx
+            if will_end != draw_end:
+                x_off_end = -x2d + half
+                y_off_end = x_off_end * dydx
+        xa = _iround(fone * (x1 + x_off - half))
+        xb = _iround(fone * (x2 + x_off_end - half))
+        ya = _iround(fone * (y1 + y_off - half))
+        yb = _iround(fone * (y2 + y_off_end - half))
+        q[0], q[1], q[2], q[3] = xa, xb, xb, xa
+        q[4], q[5], q[6], q[7] = ya - fw // 2, yb - fw // 2, yb + fw // 2, ya + fw // 2
+    else:
+        dxdy = dx / dy
+        if x2d == -half and dx < zero:
+            x2d = half
+        if abs(x1d) + abs(y1d) < half:
+            draw_start = True
+        elif _sign(-y1d) == _sign(dy):
+            draw_start = False
+        elif _sign(x1d) != _sign(-dx):
+            draw_start = True
+        else:
+            xi = (x1 - np.floor(x1)) + y1d * dxdy
+            draw_start = zero < xi < one
+        if abs(x2d) + abs(y2d) < half:
+            draw_end = False
+        elif _sign(-y2d) != _sign(dy):
+            draw_end = False
+        elif _sign(x2d) == _sign(-dx):
+            draw_end = True
+        else:
+            xi = (x2 - np.floor(x2)) + y2d * dxdy
+            draw_end = zero <= xi < one
+        will_start = _sign(y1d) == _sign(dy)
+        will_end = _sign(-y2d) == _sign(dy) or y2d == zero
+        if dy > zero:
+            x1, y1, x2, y2 = x2, y2, x1, y1
+            if will_start != draw_start:
+                y_off_end = -y1d + half
+                x_off_end = y_off_end * dxdy
+            if will_end != draw_end:
+                y_off = -y2d + half
+                x_off = y_off * dxdy
+        else:
+            if will_start != draw_start:
+                y_off = -y1d - half
+                x_off = y_off * dxdy
+            if will_end != draw_end:
+                y_off_end = -y2d - half
+                x_off_end = y_off_end * dxdy
+        xa = _iround(fone * (x1 + x_off - half))
+        xb = _iround(fone * (x2 + x_off_end - half))
+        ya = _iround(fone * (y1 + y_off - half))
+        yb = _iround(fone * (y2 + y_off_end - half))
+        q[0], q[1], q[2], q[3] = xa - fw // 2, xb - fw // 2, xb + fw // 2, xa + fw // 2
+        q[4], q[5], q[6], q[7] = ya, yb, yb, ya
+    return True
+
+
+@njit(cache=True)
+def _llvmpipe_window(v, fst, fb_h):
+    """Window position of clip-space vertex v as llvmpipe has it: rows top first (y_g =
+    fb_h - y), in the draw module's order, (x * (1/w)) * scale + translate."""
+    oow = 1.0 / v[3]
+    hw = fst[S.F_VP_W] * 0.5
+    hh = fst[S.F_VP_H] * 0.5 * fst[S.F_Y_SIGN]
+    x = (v[0] * oow) * hw + (fst[S.F_VP_X] + hw)
+    y = (v[1] * oow) * -hh + (fb_h - (fst[S.F_VP_Y] + hh))
+    return x, y
+
+
+@njit(cache=True)
+def _near_grid(v):
+    """v within float rounding (1e-6 pixel) of the 1/256 grid."""
+    return abs(v * LP_FIXED_ONE - np.rint(v * LP_FIXED_ONE)) < 1e-6 * LP_FIXED_ONE
+
+
+@njit(cache=True)
+def _on_subpixel_grid(xa, ya, xb, yb):
+    """Whether both ends lie on the 1/256 grid (up to the rounding of glemu's float64
+    transform: gluOrtho2D(0, 400, 0, 150) puts y = 50 at 50.00000000000001). There
+    llvmpipe's float32 arithmetic is exact and llvmpipe_line_quad reproduces it; a thin
+    line with other ends (decimals such as 12.3) keeps the diamond-exit columns below,
+    which agree with llvmpipe except where an end lies exactly on a diamond's edge
+    (|dx| + |dy| = 1/2 in decimals): there llvmpipe's answer hangs on the rounding of its
+    float32 vertex transform, which glemu does not repeat, and the columns' rule has
+    matched it in the scenes measured."""
+    return _near_grid(xa) and _near_grid(ya) and _near_grid(xb) and _near_grid(yb)
+
+
+@njit(cache=True)
+def _snap_near_grid(v):
+    return np.rint(v * LP_FIXED_ONE) / LP_FIXED_ONE if _near_grid(v) else v
+
+
+@njit(cache=True)
+def _stipple_run(c0, i, nint, pattern, factor):
+    """The first run of "on" stipple counts at or after whole pixel i of a segment whose
+    first count is c0: (start, end) pixels, or (-1, -1) when none is left. Count c is on
+    where bit floor(c / factor) mod 16 of the pattern is 1."""
+    while i < nint and (pattern >> (((c0 + i) // factor) & 15)) & 1 == 0:
+        i += 1
+    if i >= nint:
+        return np.int64(-1), np.int64(-1)
+    r0 = i
+    while i < nint and (pattern >> (((c0 + i) // factor) & 15)) & 1 != 0:
+        i += 1
+    return np.int64(r0), np.int64(i)
+
+
+@njit(cache=True)
+def llvmpipe_quad_covers(q, px, py):
+    """Whether pixel (px, py) (llvmpipe's y-down pixel indices) is covered by quad q: its
+    centre inside all four edges, one on an edge counting where llvmpipe's bottom-left
+    fill convention (GL's) puts the edge's +1."""
+    X = np.int64(px) * LP_FIXED_ONE
+    Y = np.int64(py) * LP_FIXED_ONE
+    for i in range(4):
+        j = (i + 1) & 3
+        dcdx = q[4 + i] - q[4 + j]
+        dcdy = q[i] - q[j]
+        c = dcdx * q[i] - dcdy * q[4 + i]
+        if dcdx < 0 or (dcdx == 0 and dcdy < 0):
+            c += 1
+        if c + dcdy * Y - dcdx * X <= 0:
+            return False
+    return True
+
+
 @njit(cache=True)
 def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, restarts):
     """restarts: per segment, nonzero where the line stipple counter starts again (a new
@@ -221,6 +430,19 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
     spattern = ist[S.I_LINE_STIPPLE_PATTERN]
     counter = np.int64(0)
     zero, is_back = _call_constants()
+    # GL's lines (I_TIE_HIGH: GL's conventions) are llvmpipe's parallelograms (wide ones,
+    # and thin ones with ends on the 1/256 grid: _on_subpixel_grid), clipped
+    # against the view volume's x and y as gallium's draw module clips them (not a guard
+    # band: the end a window edge cuts is an end, a wide line's side beyond it is lost, and
+    # the stipple counts from it); D3D's keep the guard band and diamond-exit columns below.
+    quad_lines = tie_high
+    if quad_lines:
+        gx, gy = 1.0, 1.0
+    quad = np.zeros(8, np.int64)
+    lwidth = fst[S.F_LINE_WIDTH]
+    lwidth_fixed = float(_iround(max(1.0, lwidth)) * LP_FIXED_ONE)
+    # llvmpipe's rows run top first (_llvmpipe_window).
+    fb_h = np.int64(max(color.shape[0], ds.shape[0]))
     for s in range(segs.shape[0]):
         ia = segs[s, 0]
         ib = segs[s, 1]
@@ -291,6 +513,60 @@ def draw_lines(clip, attrs, segs, prov, ist, fst, color, ds, tex, tex_levels, re
                 col[a] = attrs[prov[s], a]
         if tex is not None and shade_tex and ist[S.I_TEXTURE] != 0:
             _line_planes(planes, pa, pb, wa, wb, ua, va_, du, dv, ist[S.I_TEX_COL], k)
+        if quad_lines and (width > 1 or _on_subpixel_grid(xa, ya, xb, yb)):
+            lxa, lya = _llvmpipe_window(pa, fst, fb_h)
+            lxb, lyb = _llvmpipe_window(pb, fst, fb_h)
+            lxa, lya, lxb, lyb = _snap_near_grid(lxa), _snap_near_grid(lya), _snap_near_grid(lxb), _snap_near_grid(lyb)
+            # GL: llvmpipe's parallelograms (llvmpipe_line_quad), one per run of the
+            # stipple's "on" pixels (gallium draw_pipe_stipple.c: whole pixels of major
+            # extent from the first vertex, each run drawn as a line of its own).
+            length = abs(d)
+            nint = np.int64(math.ceil(length))
+            run = np.int64(0)
+            while True:
+                if stipple:
+                    r0, r1 = _stipple_run(c0, run, nint, spattern, sfactor)
+                    if r0 < 0:
+                        break
+                    run = r1
+                    f0, f1 = r0 / length, (r1 / length if r1 < nint else 1.0)
+                else:
+                    f0, f1 = 0.0, 1.0
+                # The run's ends as gallium's stipple stage interpolates them.
+                sx1, sy1 = lxa + f0 * (lxb - lxa), lya + f0 * (lyb - lya)
+                sx2, sy2 = lxa + f1 * (lxb - lxa), lya + f1 * (lyb - lya)
+                if llvmpipe_line_quad(sx1, sy1, sx2, sy2, lwidth, quad):
+                    # Major pixels within the quad's extent, minor ones within its two long
+                    # edges there (one pixel of margin), each tested exactly.
+                    o = 0 if x_major else 4
+                    mlo, mhi = min(quad[o], quad[o + 1]), max(quad[o], quad[o + 1])
+                    for gm in range(-((-mlo) // LP_FIXED_ONE), mhi // LP_FIXED_ONE + 1):
+                        span = quad[o + 1] - quad[o]
+                        f = (gm * LP_FIXED_ONE - quad[o]) / span if span != 0 else 0.0
+                        lo = quad[4 - o] + f * (quad[5 - o] - quad[4 - o])
+                        for gn in range(int(math.floor(lo / LP_FIXED_ONE)) - 1,
+                                        int(math.ceil((lo + lwidth_fixed) / LP_FIXED_ONE)) + 2):
+                            qx, qy = (gm, gn) if x_major else (gn, gm)
+                            if not llvmpipe_quad_covers(quad, qx, qy):
+                                continue
+                            i, j = qx, fb_h - 1 - qy
+                            if i < rx0 or i >= rx1 or j < ry0 or j >= ry1:
+                                continue
+                            t = ((i if x_major else j) - start) / d
+                            zq = _quantise_depth(za + t * (zb - za), ist, fst)
+                            if nflat < k:
+                                iw = wa + t * (wb - wa)
+                                for a in range(nflat, k):
+                                    col[a] = (pa[4 + a] * wa + t * (pb[4 + a] * wb - pa[4 + a] * wa)) / iw
+                            r, g, b, al = col[0], col[1], col[2], col[3]
+                            if tex is not None and shade_tex:
+                                r, g, b, al = texture_fog_fragment(i, j, planes, zero, col, col[0], col[1],
+                                                                   col[2], col[3], ist, fst, tex, tex_levels,
+                                                                   tex_out, tex_tmp)
+                            shade_fragment(i, j, zq, r, g, b, al, is_back, ist, fst, color, ds)
+                if not stipple:
+                    break
+            continue
         for q in range(m1 - m0 + 1):
             # In the direction of travel: the stipple counter runs from the first vertex.
             m = m0 + q if d > 0 else m1 - q

@@ -11,17 +11,12 @@ by a few float32 steps (2^-18 at 64) and depth by a few steps of 2^-24: position
 compared within 1e-4, depth and colours within 1e-6. A misplaced vertex is off by far
 more.
 
-Where the spec leaves the choice open or Mesa departs from it, the tests compare what
-is fixed and say why:
-- GL_LINE_RESET_TOKEN: the spec ties it to stipple resets (each GL_LINES segment, the
-  first segment of a strip or loop); Mesa 22 writes GL_LINE_TOKEN throughout. Tokens are
-  compared with the two merged; tests/gl/test_glRenderMode.py checks the placement.
-- Quads, polygons and clipped polygons: how they are cut into triangles is the
-  implementation's (Mesa splits a quad along 1-3 for feedback and fans clipped polygons
-  around a vertex of its choice, once with a degenerate triangle; glemu keeps its
-  rasterizer's 0-2 split and reports a clipped triangle as one polygon, as spec 5.3
-  describes). These are compared as regions: the same total area, the same distinct
-  vertices, the same colours at them.
+Where the spec leaves the choice open, glemu follows Mesa and these tests compare the
+streams exactly: quads, quad strips and polygons come out in Mesa's draw-module order
+(a quad split along 1-3), a clipped triangle as the fan Mesa cuts its clipped polygon
+into, plain lines as GL_LINE_TOKEN (Mesa writes GL_LINE_RESET_TOKEN only for polygons
+drawn as lines). tests/mesa/test_diff_feedback_streams.py covers the rest, random scenes
+among them.
 """
 import ctypes
 
@@ -35,7 +30,7 @@ POINT, LINE, POLYGON, PASS, RESET = 0x0701, 0x0702, 0x0703, 0x0700, 0x0707
 SIZES = {0x0600: 2, 0x0601: 3, 0x0602: 7, 0x0603: 11, 0x0604: 12}   # values per vertex
 
 
-def mesa_feedback(scene, type, size):
+def mesa_feedback(scene, type, size, setup=None):
     from OpenGL import GL, arrays, osmesa
     from OpenGL.raw.GL.VERSION import GL_1_0 as raw
     from oracle import _mesa_namespace
@@ -43,6 +38,8 @@ def mesa_feedback(scene, type, size):
     buf = arrays.GLubyteArray.zeros((H, W, 4))
     assert osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, W, H)
     try:
+        if setup is not None:
+            setup(_mesa_namespace())     # in GL_RENDER mode (display lists, say)
         fb = (ctypes.c_float * size)()
         raw.glFeedbackBuffer(size, type, fb)
         raw.glRenderMode(GL.GL_FEEDBACK)
@@ -53,12 +50,14 @@ def mesa_feedback(scene, type, size):
         osmesa.OSMesaDestroyContext(ctx)
 
 
-def glemu_feedback(scene, type, size):
+def glemu_feedback(scene, type, size, setup=None):
     import glemu
     from glemu import context
     c = context.create_context(W, H, alpha_bits=8, depth_bits=24, stencil_bits=8)
     context.make_current(c)
     try:
+        if setup is not None:
+            setup(glemu)
         fb = glemu.glFeedbackBuffer(size, type)
         glemu.glRenderMode(glemu.GL_FEEDBACK)
         scene(glemu)
@@ -99,11 +98,11 @@ def assert_vertices_close(ours, mesa, type):
     np.testing.assert_allclose(ours[:, 2:], mesa[:, 2:], rtol=0, atol=1e-6)
 
 
-def run_both(scene, type=0x0603, size=4096):
+def run_both(scene, type=0x0603, size=4096, setup=None):
     from oracle import mesa_available
     if not mesa_available():
         pytest.skip("Mesa OSMesa (libosmesa6) and PyOpenGL are needed for reference runs")
-    return mesa_feedback(scene, type, size), glemu_feedback(scene, type, size)
+    return mesa_feedback(scene, type, size, setup), glemu_feedback(scene, type, size, setup)
 
 
 def compare_streams(scene, type=0x0603):
@@ -245,6 +244,7 @@ REGIONS = {
 @pytest.mark.parametrize("name", list(REGIONS))
 def test_region_equals_mesa(name):
     compare_regions(REGIONS[name])
+    compare_exact(REGIONS[name])
 
 
 @requires_mesa
@@ -301,6 +301,7 @@ def test_user_clip_plane_polygon_equals_mesa():
         _clip_plane(g)
         prim("GL_TRIANGLE_FAN", FAN, RGB)(g)
     compare_regions(scene)
+    compare_exact(scene)
 
 
 # ---- glPolygonMode in feedback ---------------------------------------------------------
@@ -396,9 +397,9 @@ def test_polygon_mode_fill_back_equals_mesa():
 @pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
 def test_polygon_mode_clipped_equals_mesa(mode):
     """Polygons cut by the view volume: Mesa clips the triangle and draws no edge along the
-    volume's faces (its NVIDIA-like rule); glemu clips each edge as a line, which leaves the
-    same pieces. Mesa's order after clipping follows its re-fanned clip polygon, so the
-    records are compared as sets (lines as unordered pairs)."""
+    volume's faces (its NVIDIA-like rule), in the order of the fan it cuts the clipped
+    polygon into; glemu does the same (core/feedback.py), so the streams compare exactly,
+    and as sets (lines as unordered pairs) for a clearer message."""
     def scene(g):
         g.glPolygonMode(g.GL_FRONT_AND_BACK, getattr(g, mode))
         prim("GL_TRIANGLES", [(-0.5, -0.5, 0), (1.5, -0.5, 0), (0.5, 0.5, 0)], RGB)(g)
@@ -415,6 +416,7 @@ def test_polygon_mode_clipped_equals_mesa(mode):
             out.add((t, tuple(rows)))
         return out
     assert records(vg, ng) == records(vm, nm)
+    compare_exact(scene)
 
 
 @requires_mesa
@@ -433,12 +435,11 @@ def test_polygon_mode_user_clip_plane_equals_mesa(mode):
         _clip_plane(g)
         g.glPolygonMode(g.GL_FRONT_AND_BACK, getattr(g, mode))
         prim("GL_TRIANGLE_FAN", FAN, RGB)(g)
-        # (Not a quad: Mesa clips the triangles of a quad one by one, cut along 1-3, glemu
-        # along 0-2, so the cut edge is split at a different point: the split is the
-        # implementation's.)
         prim("GL_TRIANGLES", SQUARE[:3], RGB)(g)
+        prim("GL_QUADS", SQUARE, RGB)(g)
     (nm, vm), (ng, vg) = run_both(several)
 
     def records(values, n):
         return {(t, tuple(sorted(tuple(np.round(r, 3)) for r in v))) for t, v in parse(values, n, 0x0603)}
     assert records(vg, ng) == records(vm, nm)
+    compare_exact(several)
