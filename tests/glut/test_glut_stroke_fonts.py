@@ -77,11 +77,13 @@ def test_each_stroke_is_one_line_strip_then_the_pen_moves(font):
             glTranslatef(100, 100, 0)
             glutStrokeCharacter(font, ch)
         got = line_records(draw)
+        # Every segment of every strip, in order. Feedback writes GL_LINE_TOKEN for each,
+        # also the first of a strip: Mesa writes no reset token for plain lines, and glemu
+        # follows it (tests/mesa/test_diff_feedback_streams.py).
         want = []
         for points in strips(font, c):
             for i in range(len(points) - 1):
-                token = GL_LINE_RESET_TOKEN if i == 0 else GL_LINE_TOKEN
-                want.append((token, tuple(points[i] + 100), tuple(points[i + 1] + 100)))
+                want.append((GL_LINE_TOKEN, tuple(points[i] + 100), tuple(points[i + 1] + 100)))
         assert len(got) == len(want) > 0, ch
         for (tg, ag, bg), (tw, aw, bw) in zip(got, want):
             assert tg == tw
