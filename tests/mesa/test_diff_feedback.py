@@ -26,7 +26,8 @@ import pytest
 from oracle import requires_mesa
 
 W, H = 64, 48
-POINT, LINE, POLYGON, PASS, RESET = 0x0701, 0x0702, 0x0703, 0x0700, 0x0707
+POINT, LINE, POLYGON, PASS, BITMAP, DRAW, COPY, RESET = (0x0701, 0x0702, 0x0703, 0x0700, 0x0704, 0x0705,
+                                                       0x0706, 0x0707)
 SIZES = {0x0600: 2, 0x0601: 3, 0x0602: 7, 0x0603: 11, 0x0604: 12}   # values per vertex
 
 
@@ -71,24 +72,24 @@ def glemu_feedback(scene, type, size, setup=None):
 
 
 def parse(values, n, type):
-    """[(token, (k, vsize) vertices or pass-through value)] of the first n values."""
+    """[(token, (k, vsize) vertices, or the pass-through value)] of the first n values."""
     vs = SIZES[type]
     out, i = [], 0
     while i < n:
         t = int(values[i])
         i += 1
         if t == PASS:
-            out.append((t, values[i]))
+            out.append((t, np.float64(values[i])))
             i += 1
             continue
-        k = {POINT: 1, LINE: 2, RESET: 2}.get(t)
+        k = {POINT: 1, BITMAP: 1, DRAW: 1, COPY: 1, LINE: 2, RESET: 2}.get(t)
         if t == POLYGON:
             k = int(values[i])
             i += 1
-        assert k is not None, f"unknown token {t}"
-        out.append((LINE if t == RESET else t, values[i:i + k * vs].reshape(k, vs).astype(np.float64)))
+        assert k is not None, f"unknown token {t:#x} at value {i - 1}"
+        out.append((t, values[i:i + k * vs].reshape(k, vs).astype(np.float64)))
         i += k * vs
-    assert i == n
+    assert i == n, "a record runs past the value count"
     return out
 
 
@@ -105,17 +106,40 @@ def run_both(scene, type=0x0603, size=4096, setup=None):
     return mesa_feedback(scene, type, size, setup), glemu_feedback(scene, type, size, setup)
 
 
-def compare_streams(scene, type=0x0603):
-    (nm, vm), (ng, vg) = run_both(scene, type)
-    assert nm > 0, "Mesa gave no feedback: the scene is wrong"
-    assert ng == nm, f"value count: glemu {ng}, Mesa {nm}"
+def describe(recs, limit=12):
+    names = {POINT: "POINT", LINE: "LINE", RESET: "RESET", POLYGON: "POLYGON", PASS: "PASS",
+             BITMAP: "BITMAP", DRAW: "DRAW", COPY: "COPY"}
+    out = []
+    for t, v in recs[:limit]:
+        out.append(f"{names[t]} {v}" if t == PASS else f"{names[t]} {np.round(v[:, :3], 3).tolist()}")
+    return "\n".join(out)
+
+
+def compare_streams(scene, type=0x0603, colours=True, size=16384, allow_empty=False, setup=None, ztol=None):
+    """The token streams equal, record for record, the vertices within
+    assert_vertices_close's tolerances. ztol: the window depth's tolerance where it
+    differs from assert_vertices_close's (a polygon offset: Mesa computes the slopes in
+    float32, which a steep triangle magnifies to some 1e-5 of the depth)."""
+    (nm, vm), (ng, vg) = run_both(scene, type, size=size, setup=setup)
+    assert nm > 0 or allow_empty, "Mesa gave no feedback: the scene is wrong"
     rm, rg = parse(vm, nm, type), parse(vg, ng, type)
-    assert [r[0] for r in rg] == [r[0] for r in rm]
-    for a, b in zip(rg, rm):
+    msg = f"\nMesa:\n{describe(rm)}\nglemu:\n{describe(rg)}"
+    assert [r[0] for r in rg] == [r[0] for r in rm], "tokens differ" + msg
+    for k, (a, b) in enumerate(zip(rg, rm)):
         if a[0] == PASS:
             assert a[1] == b[1]
-        else:
+            continue
+        assert a[1].shape == b[1].shape, f"record {k}: vertex counts differ" + msg
+        if not colours and type >= 0x0602:
+            a, b = (a[0], a[1][:, :3]), (b[0], b[1][:, :3])
+        try:
+            if ztol is not None and type != 0x0600:
+                np.testing.assert_allclose(a[1][:, 2], b[1][:, 2], rtol=0, atol=ztol)
+                a[1][:, 2] = b[1][:, 2]
             assert_vertices_close(a[1], b[1], type)
+        except AssertionError as e:
+            raise AssertionError(f"record {k}: {e}" + msg) from None
+    assert ng == nm
 
 
 def _area(poly):

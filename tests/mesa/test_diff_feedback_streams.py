@@ -32,69 +32,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from oracle import requires_mesa
-from test_diff_feedback import assert_vertices_close, mesa_feedback, run_both
+from test_diff_feedback import SIZES, compare_streams, mesa_feedback
 
-POINT, LINE, POLYGON, PASS, BITMAP, DRAW, COPY, RESET = (0x0701, 0x0702, 0x0703, 0x0700, 0x0704, 0x0705,
-                                                       0x0706, 0x0707)
-SIZES = {0x0600: 2, 0x0601: 3, 0x0602: 7, 0x0603: 11, 0x0604: 12}   # values per vertex
 TYPES = {"2D": 0x0600, "3D": 0x0601, "3D_COLOR": 0x0602, "3D_COLOR_TEXTURE": 0x0603, "4D_COLOR_TEXTURE": 0x0604}
-
-
-def records(values, n, type):
-    """[(token, (k, vsize) vertices, or the pass-through value)] of the first n values."""
-    vs = SIZES[type]
-    out, i = [], 0
-    while i < n:
-        t = int(values[i])
-        i += 1
-        if t == PASS:
-            out.append((t, np.float64(values[i])))
-            i += 1
-            continue
-        k = {POINT: 1, BITMAP: 1, DRAW: 1, COPY: 1, LINE: 2, RESET: 2}.get(t)
-        if t == POLYGON:
-            k = int(values[i])
-            i += 1
-        assert k is not None, f"unknown token {t:#x} at value {i - 1}"
-        out.append((t, values[i:i + k * vs].reshape(k, vs).astype(np.float64)))
-        i += k * vs
-    assert i == n, "a record runs past the value count"
-    return out
-
-
-def describe(recs, limit=12):
-    names = {POINT: "POINT", LINE: "LINE", RESET: "RESET", POLYGON: "POLYGON", PASS: "PASS",
-             BITMAP: "BITMAP", DRAW: "DRAW", COPY: "COPY"}
-    out = []
-    for t, v in recs[:limit]:
-        out.append(f"{names[t]} {v}" if t == PASS else f"{names[t]} {np.round(v[:, :3], 3).tolist()}")
-    return "\n".join(out)
-
-
-def compare(scene, type=0x0603, colours=True, size=16384, allow_empty=False, setup=None, ztol=None):
-    """ztol: the window depth's tolerance where it differs from assert_vertices_close's
-    (a polygon offset: Mesa computes the slopes in float32, which a steep triangle
-    magnifies to some 1e-5 of the depth)."""
-    (nm, vm), (ng, vg) = run_both(scene, type, size=size, setup=setup)
-    assert nm > 0 or allow_empty, "Mesa gave no feedback: the scene is wrong"
-    rm, rg = records(vm, nm, type), records(vg, ng, type)
-    msg = f"\nMesa:\n{describe(rm)}\nglemu:\n{describe(rg)}"
-    assert [r[0] for r in rg] == [r[0] for r in rm], "tokens differ" + msg
-    for k, (a, b) in enumerate(zip(rg, rm)):
-        if a[0] == PASS:
-            assert a[1] == b[1]
-            continue
-        assert a[1].shape == b[1].shape, f"record {k}: vertex counts differ" + msg
-        if not colours and type >= 0x0602:
-            a, b = (a[0], a[1][:, :3]), (b[0], b[1][:, :3])
-        try:
-            if ztol is not None and type != 0x0600:
-                np.testing.assert_allclose(a[1][:, 2], b[1][:, 2], rtol=0, atol=ztol)
-                a[1][:, 2] = b[1][:, 2]
-            assert_vertices_close(a[1], b[1], type)
-        except AssertionError as e:
-            raise AssertionError(f"record {k}: {e}" + msg) from None
-    assert ng == nm
 
 
 # ---- scene pieces ----------------------------------------------------------------------
@@ -151,7 +91,7 @@ def test_primitive_clipped_equals_mesa(prim, mode, clip):
         # The same shape mirrored: its faces turn the other way.
         draw(g, prim, [(-x, y, z) for x, y, z in PRIMITIVES[prim]], move, scale, COLOURS[::-1])
         draw(g, "GL_POINTS", [(0.1, 0.2, 0.3)])    # never empty, even where all is cut away
-    compare(scene)
+    compare_streams(scene)
 
 
 @requires_mesa
@@ -170,7 +110,7 @@ def test_feedback_types_equal_mesa(type):
         g.glBitmap(0, 0, 0, 0, 2.0, 1.0, None)
         g.glDrawPixels(1, 1, g.GL_RGBA, g.GL_UNSIGNED_BYTE, b"\0\0\0\0")
         g.glCopyPixels(0, 0, 2, 2, g.GL_COLOR)
-    compare(scene, TYPES[type])
+    compare_streams(scene, TYPES[type])
 
 
 STATES = {
@@ -217,7 +157,7 @@ def test_state_equals_mesa(state):
             move, scale = list(CLIPS.values())[k % len(CLIPS)]
             draw(g, prim, PRIMITIVES[prim], move, scale)
             draw(g, prim, [(-x, y, z) for x, y, z in PRIMITIVES[prim]], move, scale)
-    compare(scene, ztol=1e-5 if "offset" in state else None)
+    compare_streams(scene, ztol=1e-5 if "offset" in state else None)
 
 
 @requires_mesa
@@ -228,7 +168,7 @@ def test_flat_shading_positions_equal_mesa(mode):
         polygon_mode(g, mode, mode)
         for prim in PRIMITIVES:
             draw(g, prim, PRIMITIVES[prim], *CLIPS["corner"])
-    compare(scene, colours=False)
+    compare_streams(scene, colours=False)
 
 
 @requires_mesa
@@ -250,7 +190,7 @@ def test_display_lists_equal_mesa(mode):
             g.glCallList(1 + k)
         g.glRectf(-0.5, -0.5, 0.5, 0.4)
         g.glRectf(-2, -0.2, 0.3, 3)
-    compare(scene, setup=setup)
+    compare_streams(scene, setup=setup)
 
 
 @requires_mesa
@@ -271,7 +211,7 @@ def test_vertex_arrays_equal_mesa(mode):
         g.glDrawElements(g.GL_TRIANGLE_FAN, 5, g.GL_UNSIGNED_INT, np.array([3, 0, 1, 4, 5], np.uint32))
         g.glDisableClientState(g.GL_COLOR_ARRAY)
         g.glDisableClientState(g.GL_VERTEX_ARRAY)
-    compare(scene)
+    compare_streams(scene)
 
 
 @requires_mesa
@@ -290,7 +230,7 @@ def test_degenerate_triangles_equal_mesa(state):
         draw(g, "GL_TRIANGLES", tris)
         g.glFrontFace(g.GL_CW)
         draw(g, "GL_TRIANGLES", tris)
-    compare(scene, 0x0602)
+    compare_streams(scene, 0x0602)
 
 
 @requires_mesa
@@ -304,7 +244,7 @@ def test_reset_pending_after_a_polygon_goes_to_the_next_line():
         draw(g, "GL_LINES", SQUARE)
         draw(g, "GL_TRIANGLES", PENTAGON[:3])
         draw(g, "GL_LINE_STRIP", PENTAGON)
-    compare(scene)
+    compare_streams(scene)
 
 
 @requires_mesa
@@ -383,4 +323,4 @@ def test_random_scenes_equal_mesa(state, prims, type):
         for mode, verts in prims:
             draw(g, mode, verts)
         g.glPassThrough(1.0)
-    compare(scene, type, allow_empty=True, ztol=None if state["offset"] is None else 1e-4)
+    compare_streams(scene, type, allow_empty=True, ztol=None if state["offset"] is None else 1e-4)
