@@ -15,3 +15,14 @@ def fresh_glut(monkeypatch, tmp_path):
     glut.configure_headless(quiet=True)
     yield
     glut.reset()
+
+
+@pytest.fixture(scope="module")
+def xserver():
+    """A private Xvfb for one module's real-window tests (tests/glut/xdisplay.py)."""
+    from xdisplay import XServer, missing_tools
+    if missing_tools():
+        pytest.skip(f"needs Xvfb, xdotool and xwd (missing: {' '.join(missing_tools())})")
+    server = XServer()
+    yield server
+    server.stop()

@@ -7,21 +7,12 @@ The run uses the virtual clock (GLEMU_CLOCK=virtual) and stops the animation wit
 scripted choice "menu:1" right after the first frame, in both runs: the dinosaur's jump and
 the light's angle follow GLUT_ELAPSED_TIME and the count of idle calls, which real time
 would make different in every run."""
-import pytest
-
-from xdisplay import SAMPLES, WindowedProgram, XServer, headless_frames, requires_x
+from xdisplay import SAMPLES, WindowedProgram, headless_frames, requires_x
 
 DINOSHADE = SAMPLES / "dinoshade.py"
 TITLE = "Shadowy Leapin' Lizards"
 DRAG = "mouse:left:down:100:100 motion:140:120 mouse:left:up:140:120"
 pytestmark = requires_x
-
-
-@pytest.fixture(scope="module")
-def xserver():
-    server = XServer()
-    yield server
-    server.stop()
 
 
 def differing(a, b):

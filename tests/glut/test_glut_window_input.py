@@ -6,17 +6,10 @@ import time
 import numpy as np
 import pytest
 
-from xdisplay import ROOT, WindowedProgram, XServer, requires_x
+from xdisplay import ROOT, WindowedProgram, requires_x
 
 PROBE = ROOT / "tests" / "glut" / "window_probe.py"
 pytestmark = requires_x
-
-
-@pytest.fixture(scope="module")
-def xserver():
-    server = XServer()
-    yield server
-    server.stop()
 
 
 class Probe(WindowedProgram):

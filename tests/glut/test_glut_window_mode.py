@@ -17,7 +17,7 @@ from glemu.glut import (GLUTError, glutCreateWindow, glutDisplayFunc, glutInit, 
                         glutPostRedisplay, glutSwapBuffers, glutIdleFunc, glutInitDisplayMode,
                         glutLeaveMainLoop, glutTimerFunc, GLUT_DOUBLE, GLUT_RGB)
 from glemu import glClear, GL_COLOR_BUFFER_BIT
-from xdisplay import ROOT, XServer, missing_tools
+from xdisplay import ROOT
 
 SUMMARY = re.compile(r"^glemu\.glut: (\d+) frames?, [\d.]+ ms per frame "
                      r"\(min [\d.]+, max [\d.]+\)(, showing [\d.]+ ms per frame)?$")
@@ -150,15 +150,6 @@ def test_no_progress_bar_when_stderr_is_not_a_terminal(tmp_path):
     assert code == 0, err
     assert err.splitlines() == [next(l for l in err.splitlines() if SUMMARY.match(l))], err
     assert SUMMARY.match(err.strip()).group(1) == "60"
-
-
-@pytest.fixture(scope="module")
-def xserver():
-    if missing_tools():
-        pytest.skip(f"needs Xvfb, xdotool and xwd (missing: {' '.join(missing_tools())})")
-    server = XServer()
-    yield server
-    server.stop()
 
 
 def test_in_a_window_frames_timers_and_leave_main_loop(no_mode_env, monkeypatch, xserver):

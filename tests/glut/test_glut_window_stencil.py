@@ -4,18 +4,10 @@ window then shows the headless frame of the same resize), Escape and the window 
 close end the program with status 0."""
 import pytest
 
-from xdisplay import (SAMPLES, WindowedProgram, XServer, headless_frames, requires_x,
-                      send_wm_delete)
+from xdisplay import SAMPLES, WindowedProgram, headless_frames, requires_x, send_wm_delete
 
 STENCIL = SAMPLES / "stencil.py"
 pytestmark = requires_x
-
-
-@pytest.fixture(scope="module")
-def xserver():
-    server = XServer()
-    yield server
-    server.stop()
 
 
 @pytest.fixture
