@@ -7,6 +7,7 @@ The run uses the virtual clock (GLEMU_CLOCK=virtual) and stops the animation wit
 scripted choice "menu:1" right after the first frame, in both runs: the dinosaur's jump and
 the light's angle follow GLUT_ELAPSED_TIME and the count of idle calls, which real time
 would make different in every run."""
+
 from xdisplay import SAMPLES, WindowedProgram, headless_frames, requires_x
 
 DINOSHADE = SAMPLES / "dinoshade.py"
