@@ -7,6 +7,7 @@ import types
 
 import numpy as np
 import pytest
+from PIL import Image
 
 import glemu
 from glemu import glut
@@ -89,6 +90,16 @@ def run_headless(monkeypatch, sample, argv=(), keys=(), frames=None, write_png=F
     glut.configure_headless(**settings)
     runpy.run_path(str(sample), run_name="__main__")
     return glut.last_run()
+
+
+def assert_wrote_last_frame(run, picture, name, keys):
+    """The program wrote its last frame, picture (bottom row first, RGB or RGBA), where the
+    headless GLUT names it: out/<name>.png for one frame, out/<name>_NNN.png for one frame
+    per scripted event."""
+    path = run.frames[-1].path
+    assert path == (f"out/{name}.png" if not keys else f"out/{name}_{len(keys):03d}.png")
+    png = np.asarray(Image.open(path))
+    assert (png[::-1] == picture[..., :3]).all()
 
 
 def read_stencil(w, h):

@@ -10,10 +10,9 @@ import pathlib
 
 import numpy as np
 import pytest
-from PIL import Image
 
 import samplehelp
-from samplehelp import read_stencil, run_headless
+from samplehelp import assert_wrote_last_frame, read_stencil, run_headless
 from oracle import requires_mesa, run_glemu, run_mesa
 from test_robustvol import settled, shadow_truth
 
@@ -128,9 +127,7 @@ def test_program_keys_and_options(monkeypatch, argv, keys, settings):
     direct = ours(settings)
     assert (picture == rgb(direct)).all()
     assert (stencil == direct.stencil).all()
-    png = np.asarray(Image.open(run.frames[-1].path))
-    assert (png[::-1] == picture).all()
-    assert run.frames[-1].path == ("out/multilight.png" if not keys else f"out/multilight_{len(keys):03d}.png")
+    assert_wrote_last_frame(run, picture, "multilight", keys)
 
 
 @requires_mesa

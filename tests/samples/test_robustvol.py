@@ -11,10 +11,9 @@ import sys
 
 import numpy as np
 import pytest
-from PIL import Image
 
 import samplehelp
-from samplehelp import read_stencil, run_headless
+from samplehelp import assert_wrote_last_frame, read_stencil, run_headless
 from oracle import requires_mesa, run_glemu, run_mesa
 
 sys.path.append(str(pathlib.Path(__file__).resolve().parents[1] / "mesa"))
@@ -163,10 +162,7 @@ def test_program_keys_and_options(monkeypatch, argv, keys, settings):
     direct, _ = ours(settings)
     assert (picture[..., :3] == direct.color[..., :3].astype(np.int16)).all()
     assert (stencil == direct.stencil).all()
-    # out/robustvol.png for one frame, out/robustvol_NNN.png for one per scripted event
-    png = np.asarray(Image.open(run.frames[-1].path))
-    assert run.frames[-1].path == ("out/robustvol.png" if not keys else f"out/robustvol_{len(keys):03d}.png")
-    assert (png[::-1] == picture[..., :3]).all()
+    assert_wrote_last_frame(run, picture, "robustvol", keys)
 
 
 @requires_mesa
